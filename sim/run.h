@@ -125,10 +125,22 @@ struct TraceEvent {
   Vec2 position;
 };
 
+// one delivery of a message (SPEC 6.5 counts each one), for replay views
+struct MessageEvent {
+  int cycle = 0;
+  MessageType type = MessageType::TaskAnnounce;
+  Address from;
+  Address to;                  // this delivery's recipient: a robot or a central party
+  std::optional<TaskId> task;  // the task it is about (none for a TaskList)
+  bool dropped = false;        // lost to the loss model
+};
+
 class TraceSink {
  public:
   virtual ~TraceSink() = default;
   virtual void on_event(const TraceEvent& event) = 0;
+  // every delivery, as it happens; ignored unless a sink wants it
+  virtual void on_message(const MessageEvent& /*message*/) {}
 };
 
 // Runs the scenario with the allocator. KS plans with options.oracle. Throws dta::Error on bad

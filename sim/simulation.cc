@@ -147,7 +147,12 @@ void Simulation::Network::deliver_one(const Message& m, Party party, RobotId rob
   ++s.messages_;
   ++s.by_type_[static_cast<std::size_t>(index_of(m.type))];
   s.activity_ = true;
-  if (s.options_.message_loss > 0.0 && s.loss_rng_.bernoulli(s.options_.message_loss)) {
+  const bool lost = s.options_.message_loss > 0.0 && s.loss_rng_.bernoulli(s.options_.message_loss);
+  if (s.trace_ != nullptr) {
+    const std::optional<TaskId> task = m.type == MessageType::TaskList ? std::nullopt : std::optional<TaskId>(m.task.id);
+    s.trace_->on_message(MessageEvent{s.current_cycle_, m.type, m.from, Address{party, robot}, task, lost});
+  }
+  if (lost) {
     ++s.dropped_;
     return;
   }
