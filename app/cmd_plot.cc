@@ -1,4 +1,7 @@
-// `dta plot RESULTS`: the study's charts of a `dta bench` output folder, drawn by gnuplot.
+// `dta plot INPUT`: charts drawn by gnuplot of a `dta bench` output folder (the study's chart
+// set), of `dta gap` / `dta hardness online` (gap per allocator and family), of `dta hardness
+// growth` (time and nodes against n) or of `dta tune` (the tuning trace).
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -7,6 +10,7 @@
 #include "app/commands.h"
 #include "model/config.h"
 #include "model/error.h"
+#include "plots/figures.h"
 #include "plots/plots.h"
 
 namespace dta::app {
@@ -14,7 +18,8 @@ namespace dta::app {
 namespace {
 
 struct PlotArgs {
-  std::string results;
+  std::vector<std::string> inputs;
+  std::string kind = "auto";
   std::string out;
   std::string format = "png";
   std::string config;
@@ -23,9 +28,18 @@ struct PlotArgs {
   int height = 600;
 };
 
+// the default output folder: INPUT/plots for a folder, plots beside a file
+std::string default_out(const std::string& input) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(input, ec)) return (std::filesystem::path(input) / "plots").string();
+  const std::filesystem::path parent = std::filesystem::path(input).parent_path();
+  return ((parent.empty() ? std::filesystem::path(".") : parent) / "plots").string();
+}
+
 void run_plot(const PlotArgs& a) {
+  const PlotInput kind = a.kind == "auto" ? detect_plot_input(a.inputs.front()) : parse_plot_input(a.kind);
   PlotOptions o;
-  o.out_dir = a.out.empty() ? a.results + "/plots" : a.out;
+  o.out_dir = a.out.empty() ? default_out(a.inputs.front()) : a.out;
   o.format = parse_plot_format(a.format);
   o.width = a.width;
   o.height = a.height;
@@ -40,8 +54,12 @@ void run_plot(const PlotArgs& a) {
       std::cerr << "dta plot: " << a.config << ": PlotMethodNames that are not charts are ignored: " << names << "\n";
     }
   }
-  const PlotReport r = plot_results(a.results, o);
-  std::cout << "plot: " << r.images.size() << " charts";
+  if (kind != PlotInput::bench && !o.methods.empty()) {
+    throw Error("plot: --method and --config select charts of `dta bench` results, not of " + std::string(to_string(kind)) +
+                " input");
+  }
+  const PlotReport r = plot_input(a.inputs, kind, o);
+  std::cout << "plot: " << r.images.size() << " " << to_string(kind) << " chart" << (r.images.size() == 1 ? "" : "s");
   if (r.skipped) std::cout << " (" << r.skipped << " without data left out)";
   std::cout << " in " << o.out_dir << " (script " << r.script << ")\n";
 }
@@ -50,9 +68,17 @@ void run_plot(const PlotArgs& a) {
 
 void add_plot_commands(CLI::App& root, const GlobalOptions& /*global*/) {
   auto args = std::make_shared<PlotArgs>();
-  CLI::App* plot = root.add_subcommand("plot", "draw the study's charts of a `dta bench` output folder with gnuplot");
-  plot->add_option("results", args->results, "the output folder of `dta bench` (bench.json and runs.csv)")->required();
-  plot->add_option("--out", args->out, "folder for the charts, data files and plots.gp (default: RESULTS/plots)");
+  CLI::App* plot = root.add_subcommand(
+      "plot", "draw charts with gnuplot: of `dta bench` results, `dta gap`, `dta hardness growth` or `dta tune` output");
+  plot->add_option("input", args->inputs,
+                   "an output folder (or its file) of dta bench (bench.json), gap (gap.csv), hardness online (online.csv), "
+                   "hardness growth (growth.csv) or tune (result.json); gap: several, their rows together")
+      ->required();
+  std::string kinds = "auto";
+  for (const auto& k : plot_inputs()) kinds += ", " + std::string(k.names.front());
+  plot->add_option("--kind", args->kind, "what the input is: " + kinds + " (auto: by its files or header)")
+      ->default_val("auto");
+  plot->add_option("--out", args->out, "folder for the charts, data files and the gnuplot script (default: INPUT/plots, or plots beside a file)");
   plot->add_option("--format", args->format, "png, svg or pdf")->default_val("png");
   plot->add_option("--method", args->methods,
                    "a study plot method selecting charts, e.g. createPercentTasksCompleteVsNumTasksChart (repeatable; default: all)");

@@ -13,6 +13,7 @@
 #include "benchmarks/suites.h"
 #include "model/error.h"
 #include "model/generator.h"
+#include "plots/test_images.h"
 #include "sim/stats.h"
 
 namespace dta {
@@ -85,17 +86,7 @@ std::string write_study(const SmallStudy& s) {
   return dir.string();
 }
 
-// width and height of a PNG from its IHDR chunk (bytes 16..23, big-endian)
-std::pair<std::uint32_t, std::uint32_t> png_size(const std::string& path) {
-  const std::string b = read_file_text(path);
-  if (b.size() < 24 || b.compare(0, 8, "\x89PNG\r\n\x1a\n") != 0 || b.compare(12, 4, "IHDR") != 0) return {0, 0};
-  auto be = [&](std::size_t at) {
-    std::uint32_t v = 0;
-    for (std::size_t k = 0; k < 4; ++k) v = (v << 8) | static_cast<unsigned char>(b[at + k]);
-    return v;
-  };
-  return {be(16), be(20)};
-}
+using testing::png_size;
 
 // the blocks of a data file: per series, rows of 6 fields
 std::vector<std::vector<std::vector<std::string>>> read_blocks(const std::string& path) {

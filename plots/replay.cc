@@ -51,6 +51,10 @@ constexpr const char* kScript = R"JS(
   const D = JSON.parse(document.getElementById("replay-data").textContent);
   const CAP_COLOURS = ["#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2"];
   const K = { enters: 0, fails: 1, appears: 2, generated: 3, transmitted: 4, target: 5, cleared: 6, completed: 7, absent: 8, move: 9 };
+  // messages: groups [cycle, type, from, to, count]; from/to a robot index, CENTRAL or MANY
+  const CENTRAL = -1, MANY = -2, LIFE = D.msgLife, MAXDRAWN = D.msgMax;
+  const MSG_COLOURS = ["#e6194b", "#3cb44b", "#4363d8", "#f58231", "#911eb4", "#42d4f4", "#f032e6", "#9a6324",
+                       "#469990", "#800000", "#808000", "#000075", "#a9a9a9", "#bfef45", "#ffd8b1", "#dcbeff"];
   const nR = D.robots.length, nT = D.tasks.length;
   function firstCap(bits) { for (let i = 0; i < 7; ++i) if (bits & (1 << i)) return i; return 0; }
   const views = D.runs.map(function (run, ri) {
@@ -69,14 +73,17 @@ constexpr const char* kScript = R"JS(
     document.getElementById("runs").appendChild(wrap);
     // cycle -> first event index of that cycle
     const ev = run.ev, n = ev.length / 6;
+    let hub = false;
+    for (let i = 0; i < run.msg.length; i += 5) if (run.msg[i + 2] === CENTRAL || run.msg[i + 3] === CENTRAL) { hub = true; break; }
     return { run: run, canvas: canvas, ctx: canvas.getContext("2d"), scale: scale, m: m, ev: ev, n: n,
+             msg: run.msg, nm: run.msg.length / 5, mat: 0, msgs: 0, drawn: 0, hub: hub,
              rx: new Float64Array(nR), ry: new Float64Array(nR), present: new Uint8Array(nR), failed: new Uint8Array(nR),
              dist: new Float64Array(nR), target: new Int32Array(nR).fill(-1),
              tvis: new Uint8Array(nT), tdone: new Uint8Array(nT), at: 0, cycle: -1, completed: 0, flashes: [] };
   });
   function reset(v) {
     v.present.fill(0); v.failed.fill(0); v.dist.fill(0); v.target.fill(-1); v.tvis.fill(0); v.tdone.fill(0);
-    v.at = 0; v.cycle = -1; v.completed = 0; v.flashes = [];
+    v.at = 0; v.cycle = -1; v.completed = 0; v.flashes = []; v.mat = 0; v.msgs = 0;
   }
   // applies the events of cycles <= c
   function advance(v, c) {
@@ -93,6 +100,8 @@ constexpr const char* kScript = R"JS(
       else if (kind === K.move) { v.dist[r] += Math.hypot(x - v.rx[r], y - v.ry[r]); v.rx[r] = x; v.ry[r] = y; }
       v.at++;
     }
+    const mg = v.msg;
+    while (v.mat < v.nm && mg[v.mat * 5] <= c) { v.msgs += mg[v.mat * 5 + 4]; v.mat++; }
     v.cycle = c;
   }
   function draw(v) {
@@ -127,6 +136,41 @@ constexpr const char* kScript = R"JS(
       ctx.strokeStyle = left > 0.25 ? "#2a2" : "#d22";
       ctx.beginPath(); ctx.arc(x, y, 8, -1.5708, -1.5708 + 6.2832 * left); ctx.stroke();
     }
+    // the central parties' place (broadcaster, contractor, planner, oracle, user)
+    const hx = v.canvas.width / 2, hy = 10;
+    if (v.hub) { ctx.fillStyle = "#444"; ctx.fillRect(hx - 5, hy - 5, 10, 10); ctx.fillText("centre", hx + 8, hy + 4); }
+    // messages of the last LIFE cycles, the most recent first, at most MAXDRAWN groups
+    let drawn = 0;
+    const mg = v.msg;
+    function end(i) {
+      if (i === CENTRAL) return [hx, hy];
+      if (i >= 0 && v.present[i]) return [v.rx[i] * s, v.ry[i] * s];
+      return null;
+    }
+    for (let i = v.mat - 1; i >= 0 && drawn < MAXDRAWN; --i) {
+      const o = i * 5, age = v.cycle - mg[o];
+      if (age >= LIFE) break;
+      const from = mg[o + 2], to = mg[o + 3], k = (age + 1) / LIFE;
+      ctx.strokeStyle = MSG_COLOURS[mg[o + 1] % MSG_COLOURS.length];
+      ctx.fillStyle = ctx.strokeStyle;
+      ctx.globalAlpha = 1 - age / LIFE;
+      ctx.beginPath();
+      if (to === MANY || from === MANY) {
+        // a broadcast spreads from its sender; converging replies close on their recipient
+        const p = end(to === MANY ? from : to);
+        if (!p) continue;
+        ctx.arc(p[0], p[1], 4 + 36 * (to === MANY ? k : 1 - k), 0, 6.2832);
+        ctx.stroke();
+      } else {
+        const p = end(from), q = end(to);
+        if (!p || !q) continue;
+        ctx.moveTo(p[0], p[1]); ctx.lineTo(q[0], q[1]); ctx.stroke();
+        ctx.beginPath(); ctx.arc(p[0] + (q[0] - p[0]) * k, p[1] + (q[1] - p[1]) * k, 2.5, 0, 6.2832); ctx.fill();
+      }
+      drawn++;
+    }
+    ctx.globalAlpha = 1;
+    v.drawn = drawn;
     for (const f of v.flashes) {
       const age = v.cycle - f[0];
       if (age < 0 || age > 15) continue;
@@ -137,7 +181,8 @@ constexpr const char* kScript = R"JS(
     for (let r = 0; r < nR; ++r) fleet += v.dist[r];
     v.m.innerHTML = "";
     const items = [["robots", alive, "robots-" ], ["active tasks", visible, "active-"], ["completed", v.completed, "completed-"],
-                   ["distance so far", fleet.toFixed(1), "distance-"], ["messages (whole run)", v.run.messages, "messages-"]];
+                   ["distance so far", fleet.toFixed(1), "distance-"], ["messages so far", v.msgs + " of " + v.run.messages, "messages-"],
+                   ["message groups drawn", v.drawn, "msgdrawn-"]];
     for (const it of items) {
       const sp = document.createElement("span");
       sp.id = it[2] + views.indexOf(v);
@@ -171,6 +216,16 @@ constexpr const char* kScript = R"JS(
   slider.addEventListener("input", function () { pos = Number(slider.value); show(pos); });
   const hm = /t=(\d+)/.exec(location.hash);
   pos = hm ? Number(hm[1]) : 0;
+  // the legend of the message types that occur
+  const legend = document.getElementById("msg-legend");
+  const seen = new Set();
+  for (const v of views) for (let i = 0; i < v.nm; ++i) seen.add(v.msg[i * 5 + 1]);
+  for (const t of Array.from(seen).sort(function (a, b) { return a - b; })) {
+    const sp = document.createElement("span"), sw = document.createElement("i");
+    sw.style.background = MSG_COLOURS[t % MSG_COLOURS.length];
+    sp.appendChild(sw); sp.appendChild(document.createTextNode(D.msgTypes[t]));
+    legend.appendChild(sp);
+  }
   document.getElementById("scenario-robots").textContent = String(nR);
   document.getElementById("scenario-tasks").textContent = String(nT);
   show(pos);
@@ -196,6 +251,40 @@ canvas { border: 1px solid #ccc; }
 )CSS";
 
 }  // namespace
+
+std::vector<MessageGroup> group_messages(const Scenario& scenario, const std::vector<MessageEvent>& messages) {
+  std::map<std::int32_t, int> robot_index;
+  for (std::size_t i = 0; i < scenario.robots().size(); ++i) robot_index[scenario.robots()[i].id.value] = static_cast<int>(i);
+  const auto end_of = [&](const Address& a) {
+    if (a.party != Party::Robot) return kCentralParty;
+    const auto it = robot_index.find(a.robot.value);
+    if (it == robot_index.end()) throw Error("replay: a message names robot " + std::to_string(a.robot.value) + ", not in the scenario");
+    return it->second;
+  };
+  std::vector<MessageGroup> groups;
+  for (const MessageEvent& m : messages) {
+    const int from = end_of(m.from), to = end_of(m.to);
+    if (!groups.empty()) {
+      MessageGroup& g = groups.back();
+      if (g.cycle == m.cycle && g.type == m.type && g.task == m.task) {
+        // the same sender to another robot: a broadcast
+        if (g.from == from && to >= 0 && (g.to == kSeveralRobots || (g.to >= 0 && g.to != to))) {
+          g.to = kSeveralRobots;
+          ++g.count;
+          continue;
+        }
+        // another robot to the same recipient: replies converging (bids)
+        if (g.to == to && from >= 0 && (g.from == kSeveralRobots || (g.from >= 0 && g.from != from))) {
+          g.from = kSeveralRobots;
+          ++g.count;
+          continue;
+        }
+      }
+    }
+    groups.push_back({m.cycle, m.type, from, to, 1, m.task});
+  }
+  return groups;
+}
 
 std::string replay_html(const Scenario& scenario, const std::vector<ReplayRun>& runs, double endurance) {
   if (runs.empty()) throw Error("replay: no runs");
@@ -242,9 +331,23 @@ std::string replay_html(const Scenario& scenario, const std::vector<ReplayRun>& 
       data += std::to_string(e.cycle) + "," + std::to_string(static_cast<int>(e.kind)) + "," + std::to_string(r) + "," +
               std::to_string(t) + "," + std::to_string(tenths(e.position.x)) + "," + std::to_string(tenths(e.position.y));
     }
+    data += "],\"msg\":[";
+    first = true;
+    for (const MessageGroup& g : group_messages(scenario, run.messages)) {
+      max_cycle = std::max(max_cycle, g.cycle);
+      if (!first) data += ',';
+      first = false;
+      data += std::to_string(g.cycle) + "," + std::to_string(index_of(g.type)) + "," + std::to_string(g.from) + "," +
+              std::to_string(g.to) + "," + std::to_string(g.count);
+    }
     data += "]}";
   }
-  data += "],\"maxCycle\":" + std::to_string(max_cycle) + "}";
+  data += "],\"maxCycle\":" + std::to_string(max_cycle) + ",\"msgLife\":" + std::to_string(kMessageLifeCycles) +
+          ",\"msgMax\":" + std::to_string(kMaxDrawnMessages) + ",\"msgTypes\":[";
+  for (int t = 0; t < kMessageTypeCount; ++t) {
+    data += (t ? "," : "") + json_string(std::string(to_string(static_cast<MessageType>(t))));
+  }
+  data += "]}";
 
   std::string legend;
   for (int i = 0; i < kCapabilityCount; ++i) {
@@ -264,6 +367,8 @@ std::string replay_html(const Scenario& scenario, const std::vector<ReplayRun>& 
   html += "</p>\n<p class=\"legend\">capability colours: " + legend +
           " &mdash; triangles: robots (ring: energy left), discs: tasks (larger: higher priority; grey ring: completed), "
           "lines: robot to its target, yellow rings: completions</p>\n"
+          "<p class=\"legend\" id=\"msg-legend\">messages (a line and a dot from sender to recipient; a spreading ring: "
+          "a broadcast; a closing ring: replies converging; the square: the central parties): </p>\n"
           "<div id=\"controls\"><button id=\"play\">play</button><input id=\"time\" type=\"range\" min=\"0\" max=\"0\" value=\"0\">"
           "<span id=\"time-label\"></span><label>speed <select id=\"speed\"><option value=\"0.25\">0.25x</option>"
           "<option value=\"1\" selected>1x</option><option value=\"4\">4x</option><option value=\"16\">16x</option></select></label></div>\n"

@@ -36,7 +36,7 @@ Scenario any_scenario(int tasks, int robots) {
 ReplayRun replay_of(const Scenario& s, AllocatorKind kind) {
   TraceCollector trace;
   const RunResult r = run(s, data(), kind, SimOptions{}, 1, &trace);
-  return {std::string(to_string(kind)), std::move(trace.events), r.metrics};
+  return {std::string(to_string(kind)), std::move(trace.events), r.metrics, std::move(trace.messages)};
 }
 
 // the text of the element with `id` in a dumped DOM ("" when absent)
@@ -60,13 +60,82 @@ TEST(Replay, PageIsSelfContained) {
   EXPECT_THROW(replay_html(s, {replay_of(s, AllocatorKind::Utility)}, 0.0), Error);
 }
 
+MessageEvent delivery(int cycle, MessageType type, Address from, Address to, int task) {
+  return {cycle, type, from, to, TaskId{task}, false};
+}
+
+TEST(Replay, MessagesGroupIntoBroadcastsConvergingRepliesAndLines) {
+  const Scenario s = any_scenario(5, 4);
+  const auto robot = [&](std::size_t i) { return Address::of(s.robots()[i].id); };
+  const std::vector<MessageEvent> m = {
+      // cycle 3: the broadcaster announces task 1 to the four robots
+      delivery(3, MessageType::TaskAnnounce, Address::broadcaster(), robot(0), 1),
+      delivery(3, MessageType::TaskAnnounce, Address::broadcaster(), robot(1), 1),
+      delivery(3, MessageType::TaskAnnounce, Address::broadcaster(), robot(2), 1),
+      delivery(3, MessageType::TaskAnnounce, Address::broadcaster(), robot(3), 1),
+      // robots 1 and 2 bid for task 1
+      delivery(3, MessageType::Bid, robot(1), Address::contractor(), 1),
+      delivery(3, MessageType::Bid, robot(2), Address::contractor(), 1),
+      // one award: a line
+      delivery(3, MessageType::Award, Address::contractor(), robot(2), 1),
+      // the same message in the next cycle is a new group
+      delivery(4, MessageType::Award, Address::contractor(), robot(2), 1),
+      // robot 0 to robot 3 about another task
+      delivery(4, MessageType::Intent, robot(0), robot(3), 2),
+      delivery(4, MessageType::Intent, robot(0), robot(1), 3),
+  };
+  const std::vector<MessageGroup> g = group_messages(s, m);
+  ASSERT_EQ(6u, g.size());
+  EXPECT_EQ(3, g[0].cycle);
+  EXPECT_EQ(MessageType::TaskAnnounce, g[0].type);
+  EXPECT_EQ(kCentralParty, g[0].from);
+  EXPECT_EQ(kSeveralRobots, g[0].to);
+  EXPECT_EQ(4, g[0].count);
+  EXPECT_EQ(kSeveralRobots, g[1].from);
+  EXPECT_EQ(kCentralParty, g[1].to);
+  EXPECT_EQ(2, g[1].count);
+  EXPECT_EQ(kCentralParty, g[2].from);
+  EXPECT_EQ(2, g[2].to);
+  EXPECT_EQ(1, g[2].count);
+  EXPECT_EQ(4, g[3].cycle);
+  EXPECT_EQ(1, g[3].count);
+  // different tasks: one line each
+  EXPECT_EQ(0, g[4].from);
+  EXPECT_EQ(3, g[4].to);
+  EXPECT_EQ(1, g[5].to);
+  // a robot outside the scenario
+  EXPECT_THROW(group_messages(s, {delivery(0, MessageType::Bid, Address::of(RobotId{99}), Address::contractor(), 1)}),
+               Error);
+}
+
+TEST(Replay, EveryDeliveryIsRecordedAndGrouped) {
+  const Scenario s = any_scenario(30, 6);
+  for (AllocatorKind kind : {AllocatorKind::Utility, AllocatorKind::ContractNet}) {
+    const ReplayRun r = replay_of(s, kind);
+    ASSERT_GT(r.metrics.messages, 0);
+    EXPECT_EQ(static_cast<std::size_t>(r.metrics.messages), r.messages.size());
+    std::int64_t grouped = 0;
+    int last_cycle = 0;
+    for (const MessageGroup& g : group_messages(s, r.messages)) {
+      grouped += g.count;
+      EXPECT_LE(last_cycle, g.cycle);  // in cycle order, so the page counts in one pass
+      last_cycle = g.cycle;
+    }
+    EXPECT_EQ(r.metrics.messages, grouped);
+  }
+}
+
 TEST(Replay, LargeRunStaysCompact) {
   // 200 robots and 2,000 tasks: the encoding stays a few megabytes
   const Scenario s = any_scenario(2000, 200);
   const ReplayRun r = replay_of(s, AllocatorKind::Utility);
   const std::string html = replay_html(s, {r}, SimOptions{}.endurance);
   EXPECT_GT(r.events.size(), 200000u);
-  EXPECT_LT(html.size(), 40u * r.events.size());  // at most 40 bytes an event, positions in tenths
+  // at most 40 bytes an event (positions in tenths) and 30 bytes a message group
+  const std::size_t groups = group_messages(s, r.messages).size();
+  EXPECT_LT(html.size(), 40u * r.events.size() + 30u * groups);
+  // broadcasts are grouped: far fewer groups than deliveries
+  EXPECT_GT(r.messages.size(), 20u * groups);
 }
 
 // runs headless Chromium on `url`; returns its exit code, writes stdout to `out`, stderr to `err`
@@ -94,10 +163,18 @@ TEST(Replay, ChromiumRendersAndTheSliderMovesTheState) {
   int last = 0;
   for (const TraceEvent& e : uf.events) last = std::max(last, e.cycle);
   for (const TraceEvent& e : cnp.events) last = std::max(last, e.cycle);
+  // a cycle in which UF delivers messages: that of its middle delivery
+  ASSERT_FALSE(uf.messages.empty());
+  const int busy = uf.messages[uf.messages.size() / 2].cycle;
+  const auto sent_by = [](const ReplayRun& r, int cycle) {
+    std::size_t n = 0;
+    for (const MessageEvent& m : r.messages) n += m.cycle <= cycle ? 1 : 0;
+    return n;
+  };
   const std::string url = "file://" + page;
   struct Shot { int cycle; std::string dom; };
   std::vector<Shot> shots;
-  for (int c : {0, last}) {
+  for (int c : {0, busy, last}) {
     const std::string tag = std::to_string(c);
     const std::string out = (dir / ("dom" + tag + ".html")).string(), err = (dir / ("err" + tag)).string();
     ASSERT_EQ(0, chromium("--dump-dom", url + "#t=" + tag, out, err, (dir / ("profile" + tag)).string())) << read_file_text(err);
@@ -115,8 +192,22 @@ TEST(Replay, ChromiumRendersAndTheSliderMovesTheState) {
   }
   // at cycle 0 nothing is completed; at the end each run shows its completed count
   EXPECT_EQ("completed: 0", element_text(shots[0].dom, "completed-0"));
-  EXPECT_EQ("completed: " + std::to_string(uf.metrics.tasks_completed), element_text(shots[1].dom, "completed-0"));
-  EXPECT_EQ("completed: " + std::to_string(cnp.metrics.tasks_completed), element_text(shots[1].dom, "completed-1"));
+  EXPECT_EQ("completed: " + std::to_string(uf.metrics.tasks_completed), element_text(shots[2].dom, "completed-0"));
+  EXPECT_EQ("completed: " + std::to_string(cnp.metrics.tasks_completed), element_text(shots[2].dom, "completed-1"));
+  // the page's message count at each time is the run's count up to that cycle
+  for (const Shot& sh : shots) {
+    EXPECT_EQ("messages so far: " + std::to_string(sent_by(uf, sh.cycle)) + " of " + std::to_string(uf.metrics.messages),
+              element_text(sh.dom, "messages-0")) << "cycle " << sh.cycle;
+    EXPECT_EQ("messages so far: " + std::to_string(sent_by(cnp, sh.cycle)) + " of " + std::to_string(cnp.metrics.messages),
+              element_text(sh.dom, "messages-1")) << "cycle " << sh.cycle;
+  }
+  EXPECT_EQ(static_cast<std::size_t>(uf.metrics.messages), sent_by(uf, last));
+  // in a cycle with deliveries, messages are drawn (groups of that cycle at least)
+  const std::string drawn = element_text(shots[1].dom, "msgdrawn-0");
+  ASSERT_EQ(0u, drawn.find("message groups drawn: ")) << drawn;
+  EXPECT_GT(std::stoi(drawn.substr(std::string("message groups drawn: ").size())), 0) << drawn;
+  // the legend names the message types of the runs (UF announces tasks)
+  EXPECT_NE(std::string::npos, shots[0].dom.find("task_announce"));
 
   // screenshots at two times differ and are real images
   std::vector<std::string> pngs;

@@ -1,0 +1,608 @@
+#include "plots/figures.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <sstream>
+#include <utility>
+
+#include <nlohmann/json.hpp>
+
+#include "model/error.h"
+#include "model/file_io.h"
+#include "plots/gnuplot.h"
+#include "sim/stats.h"
+
+namespace dta {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using gnuplot::number;
+
+// ---- the inputs' files ----
+
+constexpr std::string_view kGapHeader = "scenario,family,tasks,robots,index,central,profit,total,";
+constexpr std::string_view kGrowthHeader = "class,capacities,n,m,seed,status,value,upper_bound,nodes,seconds";
+constexpr std::string_view kTuneHeader = "eval,phase,label,";
+
+bool starts_with(std::string_view s, std::string_view prefix) { return s.substr(0, prefix.size()) == prefix; }
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : line) {
+    if (c == ',') {
+      out.push_back(cur);
+      cur.clear();
+    } else if (c != '\r') {
+      cur += c;
+    }
+  }
+  out.push_back(cur);
+  return out;
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) out.push_back(line);
+  return out;
+}
+
+// the first line of a file ("" when unreadable or empty)
+std::string first_line(const std::string& path) {
+  try {
+    const std::string text = read_file_text(path);
+    return text.substr(0, text.find('\n'));
+  } catch (const Error&) {
+    return {};
+  }
+}
+
+std::size_t column_of(const std::vector<std::string>& header, std::string_view name, const std::string& where) {
+  for (std::size_t i = 0; i < header.size(); ++i) {
+    if (header[i] == name) return i;
+  }
+  throw Error(where + ":1: no column '" + std::string(name) + "'");
+}
+
+double number_at(const std::vector<std::string>& f, std::size_t c, const std::string& where) {
+  if (c >= f.size() || f[c].empty()) throw Error(where + ": missing value in column " + std::to_string(c + 1));
+  try {
+    std::size_t used = 0;
+    const double v = std::stod(f[c], &used);
+    if (used != f[c].size()) throw Error("");
+    return v;
+  } catch (...) {
+    throw Error(where + ": '" + f[c] + "' in column " + std::to_string(c + 1) + " is not a number");
+  }
+}
+
+double median_of(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+std::string fixed(const char* format, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
+
+// a folder's file holding a kind, or the path itself when it is a file
+std::string gap_file_of(const std::string& path) {
+  std::error_code ec;
+  if (!fs::is_directory(path, ec)) return path;
+  for (const char* name : {"gap.csv", "online.csv"}) {
+    const fs::path p = fs::path(path) / name;
+    if (fs::exists(p, ec)) return p.string();
+  }
+  throw Error(path + ": no gap.csv or online.csv in the folder");
+}
+
+std::string growth_file_of(const std::string& path) {
+  std::error_code ec;
+  if (!fs::is_directory(path, ec)) return path;
+  return (fs::path(path) / "growth.csv").string();
+}
+
+std::string tune_folder_of(const std::string& path) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) return path;
+  const fs::path parent = fs::path(path).parent_path();
+  return parent.empty() ? std::string(".") : parent.string();
+}
+
+// settings every figure starts from (the script resets between figures)
+constexpr const char* kCommon =
+    "set datafile missing \"?\"\n"
+    "set grid\n"
+    "set key outside right top box\n";
+
+}  // namespace
+
+// ---- kinds ----
+
+const std::vector<NamedValue<PlotInput>>& plot_inputs() {
+  static const std::vector<NamedValue<PlotInput>> v = {
+      {PlotInput::bench, {"bench"}, "a `dta bench` output folder (bench.json, runs.csv): the study's chart set"},
+      {PlotInput::gap, {"gap"}, "gap.csv of `dta gap` or online.csv of `dta hardness online`: gap per allocator and family"},
+      {PlotInput::growth, {"growth"}, "growth.csv of `dta hardness growth`: solver time and nodes against n"},
+      {PlotInput::tune, {"tune"}, "a `dta tune` output folder (result.json, evaluations.csv): the tuning trace"},
+  };
+  return v;
+}
+
+PlotInput parse_plot_input(std::string_view name) {
+  std::string known;
+  for (const auto& k : plot_inputs()) {
+    for (std::string_view n : k.names) {
+      if (n == name) return k.value;
+      known += (known.empty() ? "" : ", ") + std::string(n);
+    }
+  }
+  throw Error("unknown plot input kind '" + std::string(name) + "' (known: " + known + ")");
+}
+
+std::string_view to_string(PlotInput input) {
+  for (const auto& k : plot_inputs()) {
+    if (k.value == input) return k.names.front();
+  }
+  return "bench";
+}
+
+PlotInput detect_plot_input(const std::string& path) {
+  std::error_code ec;
+  const fs::path p(path);
+  if (fs::is_directory(p, ec)) {
+    if (fs::exists(p / "bench.json", ec)) return PlotInput::bench;
+    if (fs::exists(p / "gap.csv", ec) || fs::exists(p / "online.csv", ec)) return PlotInput::gap;
+    if (fs::exists(p / "growth.csv", ec)) return PlotInput::growth;
+    if (fs::exists(p / "result.json", ec)) return PlotInput::tune;
+    throw Error(path + ": not an output folder of dta bench (bench.json), gap (gap.csv), hardness online (online.csv), "
+                "hardness growth (growth.csv) or tune (result.json)");
+  }
+  if (!fs::exists(p, ec)) throw Error(path + ": no such file or folder");
+  if (p.filename() == "runs.csv") return PlotInput::bench;
+  if (p.filename() == "result.json") return PlotInput::tune;
+  const std::string head = first_line(path);
+  if (starts_with(head, kGapHeader)) return PlotInput::gap;
+  if (head == kGrowthHeader) return PlotInput::growth;
+  if (starts_with(head, kTuneHeader)) return PlotInput::tune;
+  throw Error(path + ": the header '" + head.substr(0, 60) +
+              "' is none of gap.csv (scenario,family,...), growth.csv (class,capacities,...), evaluations.csv "
+              "(eval,phase,label,...); give --kind or a results folder");
+}
+
+// ---- gap ----
+
+GapChartData gap_chart_data(const std::vector<std::string>& csv_texts, const std::vector<std::string>& where) {
+  GapChartData d;
+  // gaps in % per (family, allocator), and the scenarios where the allocator did not run
+  std::vector<std::vector<std::pair<std::vector<double>, std::size_t>>> cells;
+  std::map<std::string, std::size_t> family_index;
+  for (std::size_t k = 0; k < csv_texts.size(); ++k) {
+    const std::string name = k < where.size() ? where[k] : "gap input " + std::to_string(k + 1);
+    const std::vector<std::string> lines = lines_of(csv_texts[k]);
+    if (lines.empty() || !starts_with(lines[0], kGapHeader)) {
+      throw Error(name + ":1: not a gap table (the header starts '" + std::string(kGapHeader) + "')");
+    }
+    const std::vector<std::string> header = split(lines[0]);
+    std::vector<std::string> allocators;
+    std::vector<std::size_t> gap_columns;
+    for (std::size_t c = 0; c < header.size(); ++c) {
+      if (starts_with(header[c], "gap_")) {
+        allocators.push_back(header[c].substr(4));
+        gap_columns.push_back(c);
+      }
+    }
+    if (allocators.empty()) throw Error(name + ":1: no gap_ALLOCATOR column");
+    if (k == 0) {
+      d.allocators = allocators;
+    } else if (allocators != d.allocators) {
+      throw Error(name + ":1: the allocator columns differ from those of " + (where.empty() ? "the first input" : where[0]));
+    }
+    const std::size_t family_column = column_of(header, "family", name);
+    for (std::size_t i = 1; i < lines.size(); ++i) {
+      if (lines[i].empty()) continue;
+      const std::string at = name + ":" + std::to_string(i + 1);
+      const std::vector<std::string> f = split(lines[i]);
+      if (f.size() != header.size()) {
+        throw Error(at + ": " + std::to_string(f.size()) + " fields, the header has " + std::to_string(header.size()));
+      }
+      const std::string& family = f[family_column];
+      auto it = family_index.find(family);
+      if (it == family_index.end()) {
+        it = family_index.emplace(family, d.families.size()).first;
+        d.families.push_back(family);
+        cells.emplace_back(d.allocators.size());
+      }
+      for (std::size_t a = 0; a < gap_columns.size(); ++a) {
+        auto& cell = cells[it->second][a];
+        if (f[gap_columns[a]].empty()) {
+          ++cell.second;  // the allocator did not run on this scenario
+        } else {
+          cell.first.push_back(100.0 * number_at(f, gap_columns[a], at));
+        }
+      }
+      ++d.scenarios;
+    }
+  }
+  if (d.scenarios == 0) throw Error((where.empty() ? std::string("gap input") : where[0]) + ": no scenario rows");
+  for (const auto& family_cells : cells) {
+    std::vector<ChartPoint> row;
+    for (const auto& [values, undefined] : family_cells) {
+      ChartPoint p;
+      const Summary s = summarize(values, undefined);
+      p.mean = s.mean.value_or(0.0);
+      p.ci_low = s.ci_low();
+      p.ci_high = s.ci_high();
+      p.count = s.count;
+      p.undefined = s.undefined;
+      row.push_back(p);
+    }
+    d.cells.push_back(std::move(row));
+  }
+  return d;
+}
+
+Figure gap_figure(const GapChartData& data) {
+  Figure f;
+  f.stem = "gap_by_family";
+  std::ostringstream o;
+  o << "# mean optimality gap (bound - achieved) / bound in %, per family (rows) and allocator, over "
+    << data.scenarios << " scenarios\n";
+  o << "# columns: family, then per allocator: mean ci_low ci_high count undefined "
+       "(95% t interval; the mean when fewer than 2 scenarios; '?' when it never ran)\n# family";
+  for (const std::string& a : data.allocators) o << ' ' << a << "_mean " << a << "_low " << a << "_high " << a << "_n " << a << "_undef";
+  o << "\n";
+  for (std::size_t r = 0; r < data.families.size(); ++r) {
+    o << gnuplot::safe_name(data.families[r]);
+    for (const ChartPoint& p : data.cells[r]) {
+      if (p.count == 0) {
+        o << " ? ? ?";
+      } else {
+        o << ' ' << number(p.mean) << ' ' << number(p.ci_low.value_or(p.mean)) << ' ' << number(p.ci_high.value_or(p.mean));
+      }
+      o << ' ' << p.count << ' ' << p.undefined;
+    }
+    o << "\n";
+  }
+  f.data = o.str();
+
+  std::ostringstream c;
+  c << "set title " << gnuplot::quoted("Optimality gap per allocator and family\nmean over " + std::to_string(data.scenarios) +
+                              " scenarios, bars: 95% confidence interval")
+    << "\n";
+  c << "set xlabel \"scenario family\"\n";
+  c << "set ylabel \"gap = (best bound - achieved) / best bound (%)\"\n";
+  c << "set yrange [0:*]\n";
+  c << "set style data histograms\n";
+  c << "set style histogram errorbars gap 2 lw 1\n";
+  c << "set style fill solid 0.75 border -1\n";
+  c << "set boxwidth 0.9\n";
+  c << "set xtics nomirror\n";
+  c << "plot ";
+  for (std::size_t a = 0; a < data.allocators.size(); ++a) {
+    const std::size_t col = 2 + 5 * a;
+    if (a > 0) c << ", \\\n     ";
+    c << (a == 0 ? gnuplot::quoted(f.stem + ".dat") : std::string("\"\"")) << " using " << col << ':' << col + 1 << ':' << col + 2
+      << (a == 0 ? ":xtic(1)" : "") << " lc " << a + 1 << " title " << gnuplot::quoted(data.allocators[a]);
+  }
+  c << "\n";
+  f.commands = c.str();
+  return f;
+}
+
+// ---- growth ----
+
+std::vector<GrowthSeries> growth_chart_data(const std::string& csv_text, const std::string& where) {
+  const std::vector<std::string> lines = lines_of(csv_text);
+  if (lines.empty() || lines[0] != kGrowthHeader) {
+    throw Error(where + ":1: not a growth table (the header is '" + std::string(kGrowthHeader) + "')");
+  }
+  const std::vector<std::string> header = split(lines[0]);
+  const std::size_t cc = column_of(header, "class", where), nc = column_of(header, "n", where),
+                    mc = column_of(header, "m", where), sc = column_of(header, "status", where),
+                    nodes_c = column_of(header, "nodes", where), secs_c = column_of(header, "seconds", where);
+  struct Cell {
+    std::vector<double> seconds, nodes;
+    std::size_t proven = 0;
+  };
+  std::vector<GrowthSeries> series;
+  std::vector<std::map<double, Cell>> cells;
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    if (lines[i].empty()) continue;
+    const std::string at = where + ":" + std::to_string(i + 1);
+    const std::vector<std::string> f = split(lines[i]);
+    if (f.size() != header.size()) {
+      throw Error(at + ": " + std::to_string(f.size()) + " fields, the header has " + std::to_string(header.size()));
+    }
+    const int m = static_cast<int>(number_at(f, mc, at));
+    std::size_t s = 0;
+    while (s < series.size() && !(series[s].instance_class == f[cc] && series[s].m == m)) ++s;
+    if (s == series.size()) {
+      series.push_back({f[cc], m, {}});
+      cells.emplace_back();
+    }
+    Cell& cell = cells[s][number_at(f, nc, at)];
+    cell.seconds.push_back(number_at(f, secs_c, at));
+    cell.nodes.push_back(number_at(f, nodes_c, at));
+    cell.proven += f[sc] == "optimal" ? 1 : 0;
+  }
+  if (series.empty()) throw Error(where + ": no instance rows");
+  for (std::size_t s = 0; s < series.size(); ++s) {
+    for (const auto& [n, cell] : cells[s]) {
+      GrowthPoint p;
+      p.n = n;
+      p.count = cell.seconds.size();
+      p.proven = cell.proven;
+      p.seconds_median = median_of(cell.seconds);
+      p.seconds_min = *std::min_element(cell.seconds.begin(), cell.seconds.end());
+      p.seconds_max = *std::max_element(cell.seconds.begin(), cell.seconds.end());
+      p.nodes_median = median_of(cell.nodes);
+      p.nodes_min = *std::min_element(cell.nodes.begin(), cell.nodes.end());
+      p.nodes_max = *std::max_element(cell.nodes.begin(), cell.nodes.end());
+      series[s].points.push_back(p);
+    }
+  }
+  return series;
+}
+
+std::vector<Figure> growth_figures(const std::vector<GrowthSeries>& series) {
+  std::vector<Figure> figures;
+  bool several_m = false;
+  for (const GrowthSeries& s : series) several_m = several_m || s.m != series.front().m;
+  for (const bool seconds : {true, false}) {
+    Figure f;
+    f.stem = seconds ? "growth_seconds" : "growth_nodes";
+    std::ostringstream o;
+    o << "# exact MKP solver (dta hardness growth): " << (seconds ? "wall time (seconds)" : "branch-and-bound nodes")
+      << " against n, one block per (class, m)\n";
+    o << "# columns: n median min max instances proven_optimal\n";
+    for (std::size_t s = 0; s < series.size(); ++s) {
+      if (s > 0) o << "\n\n";
+      o << "# series " << s << ": " << series[s].instance_class << " m=" << series[s].m << "\n";
+      for (const GrowthPoint& p : series[s].points) {
+        if (seconds) {
+          o << number(p.n) << ' ' << number(p.seconds_median) << ' ' << number(p.seconds_min) << ' ' << number(p.seconds_max);
+        } else {
+          o << number(p.n) << ' ' << number(p.nodes_median) << ' ' << number(p.nodes_min) << ' ' << number(p.nodes_max);
+        }
+        o << ' ' << p.count << ' ' << p.proven << "\n";
+      }
+    }
+    f.data = o.str();
+    std::ostringstream c;
+    c << "set title " << gnuplot::quoted(std::string("Exact MKP solver: ") + (seconds ? "time" : "branch-and-bound nodes") +
+                                " against the number of items\nmedian over the instances, bars: min to max")
+      << "\n";
+    c << "set xlabel \"n (items)\"\n";
+    c << "set ylabel " << gnuplot::quoted(seconds ? "solve time (seconds, log scale)" : "nodes explored (count, log scale)") << "\n";
+    c << "set logscale xy\n";
+    c << "set format y \"%g\"\n";
+    c << "plot ";
+    for (std::size_t s = 0; s < series.size(); ++s) {
+      if (s > 0) c << ", \\\n     ";
+      const std::string title = several_m ? series[s].instance_class + " (m = " + std::to_string(series[s].m) + ")"
+                                          : series[s].instance_class;
+      c << gnuplot::quoted(f.stem + ".dat") << " index " << s << " using 1:2:3:4 with yerrorlines lc " << s + 1 << " pt "
+        << (s % 12 + 1) << " title " << gnuplot::quoted(title);
+    }
+    c << "\n";
+    f.commands = c.str();
+    figures.push_back(std::move(f));
+  }
+  return figures;
+}
+
+// ---- tune ----
+
+TuneTrace read_tune_trace(const std::string& folder) {
+  const std::string result_path = (fs::path(folder) / "result.json").string();
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(read_file_text(result_path));
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(result_path + ": not JSON: " + e.what());
+  }
+  TuneTrace t;
+  try {
+    t.objective = j.at("objective").get<std::string>();
+    t.maximize = j.at("sense").get<std::string>() != "minimise";
+    t.algorithm = j.at("algorithm").get<std::string>();
+    const auto& repeats = j.at("repeats");
+    if (!repeats.is_array() || repeats.empty()) throw Error(result_path + ": no repeats");
+    for (std::size_t r = 0; r < repeats.size(); ++r) {
+      TuneTrace::Repeat rep;
+      const auto& test = repeats[r].at("test");
+      rep.test_default = test.at("mean_default").get<double>();
+      rep.test_picked = test.at("mean_tuned").get<double>();
+      rep.test_ci_low = test.at("t_ci95").at(0).get<double>();
+      rep.test_ci_high = test.at("t_ci95").at(1).get<double>();
+      t.repeats.push_back(std::move(rep));
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(result_path + ": not the result of `dta tune`: " + e.what());
+  }
+  for (std::size_t r = 0; r < t.repeats.size(); ++r) {
+    const std::string log = (fs::path(folder) / (t.repeats.size() == 1 ? std::string("evaluations.csv")
+                                                                        : "evaluations-r" + std::to_string(r) + ".csv"))
+                                .string();
+    const std::vector<std::string> lines = lines_of(read_file_text(log));
+    if (lines.empty() || !starts_with(lines[0], kTuneHeader)) {
+      throw Error(log + ":1: not an evaluation log (the header starts '" + std::string(kTuneHeader) + "')");
+    }
+    const std::vector<std::string> header = split(lines[0]);
+    const std::size_t ec = column_of(header, "eval", log), pc = column_of(header, "phase", log),
+                      lc = column_of(header, "label", log), oc = column_of(header, "objective", log);
+    for (std::size_t i = 1; i < lines.size(); ++i) {
+      if (lines[i].empty()) continue;
+      const std::string at = log + ":" + std::to_string(i + 1);
+      const std::vector<std::string> f = split(lines[i]);
+      if (f.size() != header.size()) {
+        throw Error(at + ": " + std::to_string(f.size()) + " fields, the header has " + std::to_string(header.size()));
+      }
+      t.repeats[r].evaluations.push_back(
+          {static_cast<int>(number_at(f, ec, at)), f[pc], f[lc], number_at(f, oc, at)});
+    }
+    if (t.repeats[r].evaluations.empty()) throw Error(log + ": no evaluations");
+  }
+  return t;
+}
+
+std::vector<std::pair<int, double>> best_so_far(const TuneTrace::Repeat& repeat, bool maximize, bool random) {
+  std::vector<std::pair<int, double>> out;
+  for (const TraceEvaluation& e : repeat.evaluations) {
+    const bool in = random ? e.phase == "random" : (e.phase == "reference" || e.phase == "search");
+    if (!in) continue;
+    const double best = out.empty() ? e.objective
+                                     : (maximize ? std::max(out.back().second, e.objective)
+                                                 : std::min(out.back().second, e.objective));
+    out.emplace_back(e.index, best);
+  }
+  return out;
+}
+
+std::vector<Figure> tune_figures(const TuneTrace& trace) {
+  std::vector<Figure> figures;
+  for (std::size_t r = 0; r < trace.repeats.size(); ++r) {
+    const TuneTrace::Repeat& rep = trace.repeats[r];
+    Figure f;
+    f.stem = trace.repeats.size() == 1 ? "tune_trace" : "tune_trace_r" + std::to_string(r);
+    const std::string file = gnuplot::quoted(f.stem + ".dat");
+    int last = 0;
+    for (const TraceEvaluation& e : rep.evaluations) last = std::max(last, e.index);
+    const int test_x = last + 2;
+
+    // one block per non-empty series: (title, style, "x y" lines)
+    struct Block {
+      std::string title, style, lines;
+    };
+    std::vector<Block> blocks;
+    const std::vector<std::pair<std::string, std::string>> phases = {
+        {"reference", "references (training pool)"},
+        {"search", "search (training pool)"},
+        {"random", "random search, same budget (training pool)"},
+        {"validation", "validation re-scoring (validation pool)"}};
+    const char* phase_styles[] = {"points pt 5 ps 1.2 lc 1", "points pt 7 ps 0.6 lc 2", "points pt 6 ps 0.6 lc 3",
+                                  "points pt 9 ps 1.2 lc 4"};
+    for (std::size_t p = 0; p < phases.size(); ++p) {
+      Block b{phases[p].second, phase_styles[p], {}};
+      for (const TraceEvaluation& e : rep.evaluations) {
+        if (e.phase == phases[p].first) b.lines += std::to_string(e.index) + ' ' + number(e.objective) + "\n";
+      }
+      if (!b.lines.empty()) blocks.push_back(std::move(b));
+    }
+    for (const bool random : {false, true}) {
+      Block b{random ? "best so far, random search" : "best so far, references and search",
+              random ? "steps lw 2 dt 2 lc 3" : "steps lw 2 lc 2", {}};
+      for (const auto& [x, best] : best_so_far(rep, trace.maximize, random)) b.lines += std::to_string(x) + ' ' + number(best) + "\n";
+      if (!b.lines.empty()) blocks.push_back(std::move(b));
+    }
+    blocks.push_back({"test pool: default, J = " + fixed("%.4f", rep.test_default), "points pt 4 ps 2 lw 2 lc 7",
+                      std::to_string(test_x) + ' ' + number(rep.test_default) + "\n"});
+    blocks.push_back({"test pool: picked, J = " + fixed("%.4f", rep.test_picked) + " (picked - default " +
+                          fixed("%+.4f", rep.test_picked - rep.test_default) + ", 95% CI [" + fixed("%.4f", rep.test_ci_low) +
+                          ", " + fixed("%.4f", rep.test_ci_high) + "])",
+                      "points pt 3 ps 2.5 lw 2 lc 6", std::to_string(test_x) + ' ' + number(rep.test_picked) + "\n"});
+
+    std::ostringstream o;
+    o << "# dta tune trace: objective " << trace.objective << " (" << (trace.maximize ? "maximised" : "minimised")
+      << "), " << trace.algorithm << (trace.repeats.size() > 1 ? ", repeat " + std::to_string(r) : std::string()) << "\n";
+    o << "# columns: evaluation objective; one block per series; the test pool's means at x = " << test_x << "\n";
+    for (std::size_t b = 0; b < blocks.size(); ++b) {
+      if (b > 0) o << "\n\n";
+      o << "# series " << b << ": " << blocks[b].title << "\n" << blocks[b].lines;
+    }
+    f.data = o.str();
+
+    std::ostringstream c;
+    c << "set title " << gnuplot::quoted("Tuning trace: " + trace.objective + " (" + (trace.maximize ? "maximised" : "minimised") +
+                                "), " + trace.algorithm +
+                                (trace.repeats.size() > 1 ? ", repeat " + std::to_string(r) : std::string()) +
+                                "\neach evaluation's mean J over its pool, best so far, and the test-pool result")
+      << "\n";
+    c << "set xlabel \"evaluation (log order)\"\n";
+    c << "set ylabel " << gnuplot::quoted("objective J = " + trace.objective + " (mean over the pool's scenarios)") << "\n";
+    c << "set key below box\n";
+    c << "set xrange [-1:" << test_x + 2 << "]\n";
+    c << "set arrow from " << last + 1 << ", graph 0 to " << last + 1 << ", graph 1 nohead dt 3 lc rgb \"#888888\"\n";
+    c << "set label \"test\" at " << test_x << ", graph 0.96 center\n";
+    c << "plot ";
+    for (std::size_t b = 0; b < blocks.size(); ++b) {
+      if (b > 0) c << ", \\\n     ";
+      c << file << " index " << b << " using 1:2 with " << blocks[b].style << " title " << gnuplot::quoted(blocks[b].title);
+    }
+    c << "\n";
+    f.commands = c.str();
+    figures.push_back(std::move(f));
+  }
+  return figures;
+}
+
+// ---- drawing ----
+
+PlotReport draw_figures(const std::vector<Figure>& figures, const PlotOptions& options) {
+  options.validate();
+  const std::string program = gnuplot::program(options);
+  std::error_code ec;
+  fs::create_directories(options.out_dir, ec);
+  if (ec || !fs::is_directory(options.out_dir)) {
+    throw Error(options.out_dir + ": cannot create the folder" + (ec ? ": " + ec.message() : std::string()));
+  }
+  const fs::path out(options.out_dir);
+  const std::string ext(to_string(options.format));
+  PlotReport report;
+  std::ostringstream script;
+  script << "# generated by dta plot: one chart per 'set output'; data in the .dat files beside it\n"
+         << gnuplot::terminal(options);
+  for (const Figure& f : figures) {
+    const std::string data = (out / (f.stem + ".dat")).string();
+    write_file_atomically(data, f.data, false);
+    report.data_files.push_back(data);
+    report.images.push_back((out / (f.stem + "." + ext)).string());
+    script << "\n# " << f.stem << "\nreset\n" << kCommon << "set output " << gnuplot::quoted(f.stem + "." + ext) << "\n" << f.commands;
+  }
+  script << "\nunset output\n";
+  report.script = (out / "figures.gp").string();
+  write_file_atomically(report.script, script.str(), false);
+  gnuplot::run(program, options.out_dir, "figures.gp", report.images);
+  return report;
+}
+
+PlotReport plot_input(const std::vector<std::string>& inputs, PlotInput kind, const PlotOptions& options) {
+  if (inputs.empty()) throw Error("plot: no input");
+  if (kind != PlotInput::gap && inputs.size() > 1) {
+    throw Error("plot: " + std::string(to_string(kind)) + " charts take one input, not " + std::to_string(inputs.size()));
+  }
+  switch (kind) {
+    case PlotInput::bench:
+      return plot_results(inputs[0], options);
+    case PlotInput::gap: {
+      std::vector<std::string> texts, names;
+      for (const std::string& in : inputs) {
+        names.push_back(gap_file_of(in));
+        texts.push_back(read_file_text(names.back()));
+      }
+      options.validate();
+      return draw_figures({gap_figure(gap_chart_data(texts, names))}, options);
+    }
+    case PlotInput::growth: {
+      const std::string file = growth_file_of(inputs[0]);
+      options.validate();
+      return draw_figures(growth_figures(growth_chart_data(read_file_text(file), file)), options);
+    }
+    case PlotInput::tune:
+      options.validate();
+      return draw_figures(tune_figures(read_tune_trace(tune_folder_of(inputs[0]))), options);
+  }
+  throw Error("plot: unknown input kind");
+}
+
+}  // namespace dta

@@ -1,0 +1,346 @@
+#include "plots/figures.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "model/error.h"
+#include "model/file_io.h"
+#include "model/random.h"
+#include "oracle/gap_study.h"
+#include "plots/test_images.h"
+#include "sim/stats.h"
+#include "tuning/tuner.h"
+
+namespace dta {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::png_size;
+
+std::string fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("dta_figures_test_" + std::to_string(::getpid())) / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d.string();
+}
+
+void write(const std::string& path, const std::string& text) { write_file_atomically(path, text, false); }
+
+// the numeric rows of a data file (comment lines left out; a block break as an empty row)
+std::vector<std::vector<std::string>> data_rows(const std::string& path) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(read_file_text(path));
+  std::string line;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line[0] == '#') continue;
+    std::istringstream f(line);
+    std::vector<std::string> row;
+    std::string w;
+    while (f >> w) row.push_back(w);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+// every image exists, is a PNG of the asked size and is not a blank few bytes
+void expect_charts(const PlotReport& r, std::size_t count, const PlotOptions& o) {
+  ASSERT_EQ(count, r.images.size());
+  for (const std::string& img : r.images) {
+    ASSERT_TRUE(fs::exists(img)) << img;
+    EXPECT_GT(fs::file_size(img), 8000u) << img;
+    const auto [w, h] = png_size(img);
+    EXPECT_EQ(static_cast<std::uint32_t>(o.width), w) << img;
+    EXPECT_EQ(static_cast<std::uint32_t>(o.height), h) << img;
+  }
+  EXPECT_TRUE(fs::exists(r.script));
+}
+
+// ---- gap ----
+
+GapRow gap_row(const std::string& family, int tasks, int robots, std::int64_t bound,
+               std::vector<std::optional<std::int64_t>> achieved) {
+  GapRow r;
+  r.name = family + "_" + std::to_string(tasks) + "_" + std::to_string(robots) + ".txt";
+  r.family = family;
+  r.tasks = tasks;
+  r.robots = robots;
+  r.total = bound;
+  r.bounds.eligible = bound;
+  r.bounds.mkp = bound;
+  r.bounds.mkp_value = bound;
+  r.bounds.mkp_proven = true;
+  r.achieved = std::move(achieved);
+  return r;
+}
+
+// any: gaps uf 1/2, 0, 1/2; rs 1/4, 3/4, 0; cnp 0, (not run), 1/2. multi: uf 0, rs 1/5, cnp 1.
+GapStudy gap_study() {
+  GapStudy s;
+  s.allocators = {"uf", "rs", "cnp"};
+  s.rows.push_back(gap_row("any", 4, 2, 4, {2, 3, 4}));
+  s.rows.push_back(gap_row("any", 4, 1, 4, {4, 1, std::nullopt}));
+  s.rows.push_back(gap_row("any", 2, 1, 2, {1, 2, 1}));
+  s.rows.push_back(gap_row("multi", 5, 2, 5, {5, 4, 0}));
+  return s;
+}
+
+TEST(GapChart, MeansPerFamilyAndAllocatorMatchTheGapStudy) {
+  const GapStudy study = gap_study();
+  const GapChartData d = gap_chart_data({gap_csv(study)}, {"gap.csv"});
+  ASSERT_EQ((std::vector<std::string>{"uf", "rs", "cnp"}), d.allocators);
+  ASSERT_EQ((std::vector<std::string>{"any", "multi"}), d.families);
+  EXPECT_EQ(4u, d.scenarios);
+  EXPECT_DOUBLE_EQ(100.0 * (0.5 + 0.0 + 0.5) / 3, d.cells[0][0].mean);
+  EXPECT_DOUBLE_EQ(100.0 * (0.25 + 0.75 + 0.0) / 3, d.cells[0][1].mean);
+  EXPECT_DOUBLE_EQ(100.0 * (0.0 + 0.5) / 2, d.cells[0][2].mean);
+  EXPECT_EQ(2u, d.cells[0][2].count);
+  EXPECT_EQ(1u, d.cells[0][2].undefined);  // cnp did not run on one scenario
+  EXPECT_DOUBLE_EQ(100.0 * 1.0 / 5, d.cells[1][1].mean);
+  EXPECT_DOUBLE_EQ(100.0, d.cells[1][2].mean);
+  EXPECT_FALSE(d.cells[1][0].ci_low.has_value());  // one scenario: no interval
+  // the same means as the gap study's own per-family table, and the t interval of sim/stats
+  const std::vector<GapGroup> groups = gaps_by_family(study);
+  for (std::size_t f = 0; f < 2; ++f) {
+    for (std::size_t a = 0; a < 3; ++a) {
+      EXPECT_NEAR(100.0 * groups[f].cells[a].mean, d.cells[f][a].mean, 1e-9);
+      EXPECT_EQ(groups[f].cells[a].count, d.cells[f][a].count);
+    }
+  }
+  const std::vector<double> uf_any = {50.0, 0.0, 50.0};
+  EXPECT_NEAR(*summarize(uf_any).ci_low(), *d.cells[0][0].ci_low, 1e-9);
+  EXPECT_NEAR(*summarize(uf_any).ci_high(), *d.cells[0][0].ci_high, 1e-9);
+
+  // two inputs of the same allocators: their rows together
+  GapStudy a = study, b = study;
+  a.rows.resize(3);
+  b.rows.erase(b.rows.begin(), b.rows.begin() + 3);
+  const GapChartData both = gap_chart_data({gap_csv(a), gap_csv(b)}, {"a.csv", "b.csv"});
+  EXPECT_EQ(d.families, both.families);
+  EXPECT_DOUBLE_EQ(d.cells[1][1].mean, both.cells[1][1].mean);
+  // different allocators, no rows, not a gap table
+  GapStudy other = study;
+  other.allocators = {"uf", "rs", "ks"};
+  EXPECT_THROW(gap_chart_data({gap_csv(a), gap_csv(other)}, {"a.csv", "o.csv"}), Error);
+  GapStudy empty = study;
+  empty.rows.clear();
+  EXPECT_THROW(gap_chart_data({gap_csv(empty)}, {"e.csv"}), Error);
+  EXPECT_THROW(gap_chart_data({"class,n\n1,2\n"}, {"x.csv"}), Error);
+}
+
+TEST(GapChart, DrawnFromAGapFolderWithItsNumbersInTheDataFile) {
+  const std::string dir = fresh_dir("gap");
+  write(dir + "/gap.csv", gap_csv(gap_study()));
+  EXPECT_EQ(PlotInput::gap, detect_plot_input(dir));
+  EXPECT_EQ(PlotInput::gap, detect_plot_input(dir + "/gap.csv"));
+  PlotOptions o;
+  o.out_dir = dir + "/plots";
+  const PlotReport r = plot_input({dir}, PlotInput::gap, o);
+  expect_charts(r, 1, o);
+  EXPECT_EQ(dir + "/plots/gap_by_family.png", r.images[0]);
+  // rows: family, then mean low high count undefined per allocator
+  const auto rows = data_rows(r.data_files[0]);
+  ASSERT_EQ(2u, rows.size());
+  ASSERT_EQ(1u + 3 * 5, rows[0].size());
+  EXPECT_EQ("any", rows[0][0]);
+  EXPECT_NEAR(100.0 / 3, std::stod(rows[0][1]), 1e-9);
+  EXPECT_EQ("3", rows[0][4]);
+  EXPECT_NEAR(25.0, std::stod(rows[0][11]), 1e-9);
+  EXPECT_EQ("2", rows[0][14]);
+  EXPECT_EQ("1", rows[0][15]);
+  EXPECT_EQ("multi", rows[1][0]);
+  // one scenario: the interval columns hold the mean
+  EXPECT_EQ(rows[1][6], rows[1][7]);
+  EXPECT_NEAR(20.0, std::stod(rows[1][6]), 1e-9);
+  const std::string script = read_file_text(r.script);
+  EXPECT_NE(std::string::npos, script.find("set ylabel \"gap = (best bound - achieved) / best bound (%)\""));
+  EXPECT_NE(std::string::npos, script.find("title \"cnp\""));
+}
+
+// ---- growth ----
+
+constexpr const char* kGrowthCsv =
+    "class,capacities,n,m,seed,status,value,upper_bound,nodes,seconds\n"
+    "unc,sim,10,2,1,optimal,50,50,3,0.001\n"
+    "unc,sim,10,2,2,optimal,50,50,7,0.004\n"
+    "unc,sim,10,2,3,feasible,50,60,1000,0.5\n"
+    "unc,sim,40,2,1,optimal,90,90,40,0.02\n"
+    "unc,sim,40,2,2,optimal,90,90,60,0.04\n"
+    "ss,sim,10,2,1,optimal,10,10,2,0.002\n"
+    "ss,sim,40,2,1,optimal,10,10,900,0.3\n";
+
+TEST(GrowthChart, MedianMinMaxPerClassAndN) {
+  const std::vector<GrowthSeries> s = growth_chart_data(kGrowthCsv, "growth.csv");
+  ASSERT_EQ(2u, s.size());
+  EXPECT_EQ("unc", s[0].instance_class);
+  EXPECT_EQ(2, s[0].m);
+  ASSERT_EQ(2u, s[0].points.size());
+  const GrowthPoint& p = s[0].points[0];
+  EXPECT_DOUBLE_EQ(10.0, p.n);
+  EXPECT_EQ(3u, p.count);
+  EXPECT_EQ(2u, p.proven);
+  EXPECT_DOUBLE_EQ(0.004, p.seconds_median);
+  EXPECT_DOUBLE_EQ(0.001, p.seconds_min);
+  EXPECT_DOUBLE_EQ(0.5, p.seconds_max);
+  EXPECT_DOUBLE_EQ(7.0, p.nodes_median);
+  EXPECT_DOUBLE_EQ(1000.0, p.nodes_max);
+  // two instances: the median is their mean
+  EXPECT_DOUBLE_EQ((0.02 + 0.04) / 2, s[0].points[1].seconds_median);
+  EXPECT_DOUBLE_EQ((40.0 + 60.0) / 2, s[0].points[1].nodes_median);
+  EXPECT_EQ("ss", s[1].instance_class);
+  EXPECT_DOUBLE_EQ(900.0, s[1].points[1].nodes_median);
+  EXPECT_THROW(growth_chart_data("class,capacities,n,m,seed,status,value,upper_bound,nodes,seconds\n", "g.csv"), Error);
+  EXPECT_THROW(growth_chart_data("class,capacities,n,m,seed,status,value,upper_bound,nodes,seconds\nunc,sim,x,2,1,optimal,1,1,1,1\n",
+                                 "g.csv"),
+               Error);
+  EXPECT_THROW(growth_chart_data("n,seconds\n1,2\n", "g.csv"), Error);
+}
+
+TEST(GrowthChart, TimeAndNodesChartsOnLogScales) {
+  const std::string dir = fresh_dir("growth");
+  write(dir + "/growth.csv", kGrowthCsv);
+  EXPECT_EQ(PlotInput::growth, detect_plot_input(dir));
+  EXPECT_EQ(PlotInput::growth, detect_plot_input(dir + "/growth.csv"));
+  PlotOptions o;
+  o.out_dir = dir + "/plots";
+  const PlotReport r = plot_input({dir + "/growth.csv"}, PlotInput::growth, o);
+  expect_charts(r, 2, o);
+  EXPECT_EQ(dir + "/plots/growth_seconds.png", r.images[0]);
+  EXPECT_EQ(dir + "/plots/growth_nodes.png", r.images[1]);
+  // blocks per class: n median min max instances proven
+  const auto rows = data_rows(r.data_files[0]);
+  ASSERT_EQ(2u + 2 + 2, rows.size());  // two rows, a two-line block break, two rows
+  EXPECT_EQ((std::vector<std::string>{"10", "0.004", "0.001", "0.5", "3", "2"}), rows[0]);
+  ASSERT_EQ(6u, rows[1].size());
+  EXPECT_DOUBLE_EQ((0.02 + 0.04) / 2, std::stod(rows[1][1]));
+  EXPECT_EQ("0.04", rows[1][3]);
+  EXPECT_EQ((std::vector<std::string>{"10", "0.002", "0.002", "0.002", "1", "1"}), rows[4]);
+  const auto nodes = data_rows(r.data_files[1]);
+  EXPECT_EQ((std::vector<std::string>{"40", "900", "900", "900", "1", "1"}), nodes[5]);
+  const std::string script = read_file_text(r.script);
+  EXPECT_NE(std::string::npos, script.find("set logscale xy"));
+  EXPECT_NE(std::string::npos, script.find("solve time (seconds, log scale)"));
+  EXPECT_NE(std::string::npos, script.find("title \"unc\""));
+}
+
+// ---- tune ----
+
+// the tuner's own cheap stand-in for the simulator: a smooth top plus per-scenario noise
+std::optional<double> cheap(const TunedSetting& t, const PoolEntry& e) {
+  const UtilityWeights& w = t.utility.weights;
+  Rng rng(e.scenario_seed);
+  return 60.0 - 200.0 * (w.proximity - 0.3) * (w.proximity - 0.3) + rng.uniform(-1.0, 1.0);
+}
+
+TEST(TuneChart, TraceHoldsEveryEvaluationTheBestSoFarAndTheTestResult) {
+  const std::string dir = fresh_dir("tune");
+  TuneOptions o;
+  GeneratorFamily any;
+  any.mode = CapabilityMode::Any;
+  o.pools.families = {any};
+  o.pools.task_counts = {5};
+  o.pools.robot_counts = {2};
+  o.search.budget = 14;
+  o.train = 4;
+  o.validation = 6;
+  o.test = 20;
+  o.candidates = 2;
+  o.bootstrap = 200;
+  o.seed = 3;
+  o.out_dir = dir;
+  FunctionPoolEvaluator ev(cheap);
+  const TuneReport report = run_tuning(o, ev);
+  const RepeatResult& rr = report.repeats.at(0);
+
+  EXPECT_EQ(PlotInput::tune, detect_plot_input(dir));
+  EXPECT_EQ(PlotInput::tune, detect_plot_input(dir + "/evaluations.csv"));
+  const TuneTrace t = read_tune_trace(dir);
+  EXPECT_EQ("pct_complete", t.objective);
+  EXPECT_TRUE(t.maximize);
+  ASSERT_EQ(1u, t.repeats.size());
+  const TuneTrace::Repeat& rep = t.repeats[0];
+  EXPECT_EQ(static_cast<std::size_t>(report.evaluations), rep.evaluations.size());
+  EXPECT_DOUBLE_EQ(rr.test.mean_default, rep.test_default);
+  EXPECT_DOUBLE_EQ(rr.test.mean_tuned, rep.test_picked);
+  EXPECT_DOUBLE_EQ(rr.test.t_ci.low, rep.test_ci_low);
+  // the best so far: never worse, and ending at the best of references and search, and of
+  // the random search
+  const auto search = best_so_far(rep, true, false);
+  const auto random = best_so_far(rep, true, true);
+  ASSERT_EQ(static_cast<std::size_t>(rr.reference_evaluations + rr.search_evaluations), search.size());
+  ASSERT_EQ(static_cast<std::size_t>(rr.random_evaluations), random.size());
+  for (std::size_t i = 1; i < search.size(); ++i) EXPECT_GE(search[i].second, search[i - 1].second);
+  double best_reference = rr.references.front().objective;
+  for (const Evaluation& e : rr.references) best_reference = std::max(best_reference, e.objective);
+  EXPECT_DOUBLE_EQ(std::max(best_reference, rr.best_search_train), search.back().second);
+  ASSERT_FALSE(random.empty());
+  EXPECT_DOUBLE_EQ(rr.best_random_train, random.back().second);
+  // minimising: the smallest so far
+  const auto low = best_so_far(rep, false, false);
+  double smallest = rep.evaluations.front().objective;
+  for (const TraceEvaluation& e : rep.evaluations) {
+    if (e.phase == "reference" || e.phase == "search") smallest = std::min(smallest, e.objective);
+  }
+  EXPECT_DOUBLE_EQ(smallest, low.back().second);
+
+  PlotOptions po;
+  po.out_dir = dir + "/plots";
+  const PlotReport r = plot_input({dir}, PlotInput::tune, po);
+  expect_charts(r, 1, po);
+  // blocks: reference, search, random, validation, two best-so-far lines, test default, test picked
+  const auto rows = data_rows(r.data_files[0]);
+  std::vector<std::size_t> sizes(1, 0);
+  for (const auto& row : rows) {
+    if (row.empty()) {
+      if (sizes.back() != 0) sizes.push_back(0);
+    } else {
+      ++sizes.back();
+    }
+  }
+  ASSERT_EQ(8u, sizes.size());
+  EXPECT_EQ(static_cast<std::size_t>(rr.reference_evaluations), sizes[0]);
+  EXPECT_EQ(static_cast<std::size_t>(rr.search_evaluations), sizes[1]);
+  EXPECT_EQ(static_cast<std::size_t>(rr.random_evaluations), sizes[2]);
+  EXPECT_EQ(static_cast<std::size_t>(rr.validation_evaluations), sizes[3]);
+  EXPECT_EQ(search.size(), sizes[4]);
+  EXPECT_EQ(1u, sizes[6]);
+  EXPECT_DOUBLE_EQ(rr.test.mean_tuned, std::stod(rows.back()[1]));
+  const std::string script = read_file_text(r.script);
+  EXPECT_NE(std::string::npos, script.find("test pool: picked"));
+  EXPECT_NE(std::string::npos, script.find("set xlabel \"evaluation (log order)\""));
+}
+
+// ---- recognising the input ----
+
+TEST(PlotInputs, RecognisedByFolderAndHeaderOrNamed) {
+  const std::string dir = fresh_dir("detect");
+  fs::create_directories(dir + "/bench");
+  write(dir + "/bench/bench.json", "{}");
+  EXPECT_EQ(PlotInput::bench, detect_plot_input(dir + "/bench"));
+  write(dir + "/runs.csv", "x\n");
+  EXPECT_EQ(PlotInput::bench, detect_plot_input(dir + "/runs.csv"));
+  fs::create_directories(dir + "/online");
+  write(dir + "/online/online.csv", gap_csv(gap_study()));
+  EXPECT_EQ(PlotInput::gap, detect_plot_input(dir + "/online"));
+  write(dir + "/other.csv", "a,b,c\n1,2,3\n");
+  EXPECT_THROW(detect_plot_input(dir + "/other.csv"), Error);
+  EXPECT_THROW(detect_plot_input(dir + "/none"), Error);
+  fs::create_directories(dir + "/empty");
+  EXPECT_THROW(detect_plot_input(dir + "/empty"), Error);
+  EXPECT_EQ(PlotInput::growth, parse_plot_input("growth"));
+  EXPECT_EQ("tune", to_string(PlotInput::tune));
+  EXPECT_THROW(parse_plot_input("histogram"), Error);
+  // one input only, except for gap charts
+  PlotOptions o;
+  o.out_dir = dir + "/plots";
+  EXPECT_THROW(plot_input({dir + "/a", dir + "/b"}, PlotInput::growth, o), Error);
+  EXPECT_THROW(plot_input({}, PlotInput::gap, o), Error);
+}
+
+}  // namespace
+}  // namespace dta
