@@ -1,0 +1,160 @@
+// `dta replay` end to end: the real binary on real scenario files writes one self-contained
+// page holding the scenario and the runs; bad inputs fail with a message and write nothing.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <string>
+
+#include "model/capability_data.h"
+#include "model/generator.h"
+#include "model/scenario.h"
+#include "sim/allocator.h"
+#include "sim/run.h"
+#include "tests/e2e/run_dta.h"
+
+namespace dta {
+namespace {
+
+using testing::read_file;
+using testing::run_dta;
+using testing::temp_dir;
+using testing::write_file;
+
+const CapabilityData& data() {
+  static const CapabilityData d = CapabilityData::load(DTA_DATA_DIR);
+  return d;
+}
+
+bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+// the page's embedded data (the JSON of <script type="application/json" id="replay-data">)
+nlohmann::json page_data(const std::string& html) {
+  const std::string open = "<script type=\"application/json\" id=\"replay-data\">";
+  const std::size_t a = html.find(open);
+  if (a == std::string::npos) return {};
+  const std::size_t from = a + open.size();
+  const std::size_t b = html.find("</script>", from);
+  if (b == std::string::npos) return {};
+  return nlohmann::json::parse(html.substr(from, b - from));
+}
+
+// a generated scenario of the Any family written to a file: 10 robots, 50 tasks
+std::string generated_scenario_file(const std::string& dir) {
+  ScenarioKey key;
+  key.family.mode = CapabilityMode::Any;
+  key.tasks = 50;
+  key.robots = 10;
+  const std::string path = dir + "/any_t50_r10.txt";
+  write_file(path, write_scenario(generate_scenario(key, 7, data())));
+  return path;
+}
+
+TEST(ReplayCli, WritesASelfContainedPageWithTheScenarioAndBothRuns) {
+  const std::string dir = temp_dir();
+  const std::string scenario = generated_scenario_file(dir);
+  const std::string out = dir + "/run.html";
+  const auto r = run_dta({"replay", scenario, "--allocator", "uf,cnp", "--out", out});
+  ASSERT_EQ(0, r.exit_code) << r.err;
+  EXPECT_TRUE(has(r.out, "replay: 2 run(s) of 10 robots and 50 tasks in " + out)) << r.out;
+  const std::string html = read_file(out);
+  EXPECT_EQ(0u, html.find("<!DOCTYPE html>"));
+
+  // self-contained: nothing fetched (no http(s) source or link, no external script or style)
+  EXPECT_FALSE(std::regex_search(html, std::regex(R"((src|href)\s*=\s*["']?\s*https?:)", std::regex::icase)));
+  for (const char* bad : {"http://", "https://", "<link", " src=", "@import", "url("}) EXPECT_FALSE(has(html, bad)) << bad;
+
+  // the scenario's robots and tasks, and per run its trace and every message delivered
+  const nlohmann::json d = page_data(html);
+  ASSERT_TRUE(d.is_object());
+  const Scenario s = read_scenario_file(scenario);
+  EXPECT_EQ(s.robots().size(), d.at("robots").size());
+  EXPECT_EQ(s.tasks().size(), d.at("tasks").size());
+  EXPECT_EQ(10u, d.at("robots").size());
+  EXPECT_EQ(50u, d.at("tasks").size());
+  ASSERT_EQ(2u, d.at("runs").size());
+  const AllocatorKind kinds[] = {AllocatorKind::Utility, AllocatorKind::ContractNet};
+  for (std::size_t k = 0; k < 2; ++k) {
+    const nlohmann::json& run_data = d.at("runs")[k];
+    EXPECT_EQ(std::string(to_string(kinds[k])), run_data.at("name").get<std::string>());
+    // the same run as the library's (seed 1, the default options)
+    const RunResult lib = run(s, data(), kinds[k], SimOptions{}, 1);
+    EXPECT_EQ(lib.metrics.messages, run_data.at("messages").get<std::int64_t>());
+    // message groups of 5 numbers: their counts add up to the run's deliveries
+    const nlohmann::json& msg = run_data.at("msg");
+    ASSERT_EQ(0u, msg.size() % 5);
+    std::int64_t delivered = 0;
+    for (std::size_t i = 4; i < msg.size(); i += 5) delivered += msg[i].get<std::int64_t>();
+    EXPECT_EQ(lib.metrics.messages, delivered);
+    // events of 6 numbers; one `completed` event (kind 7) per completed task
+    const nlohmann::json& ev = run_data.at("ev");
+    ASSERT_EQ(0u, ev.size() % 6);
+    int completed = 0;
+    for (std::size_t i = 1; i < ev.size(); i += 6) completed += ev[i].get<int>() == static_cast<int>(TraceKind::TaskCompleted) ? 1 : 0;
+    EXPECT_EQ(lib.metrics.tasks_completed, completed);
+  }
+}
+
+TEST(ReplayCli, AVerificationScenarioWithTheDefaultAllocator) {
+  const std::string dir = temp_dir();
+  const std::string scenario = std::string(DTA_DATA_DIR) + "/verification/two_robot_capability.txt";
+  const std::string out = dir + "/page.html";
+  const auto r = run_dta({"replay", scenario, "--out", out});
+  ASSERT_EQ(0, r.exit_code) << r.err;
+  const nlohmann::json d = page_data(read_file(out));
+  ASSERT_TRUE(d.is_object());
+  const Scenario s = read_scenario_file(scenario);
+  EXPECT_EQ(s.robots().size(), d.at("robots").size());
+  EXPECT_EQ(s.tasks().size(), d.at("tasks").size());
+  ASSERT_EQ(1u, d.at("runs").size());
+  EXPECT_EQ("uf", d.at("runs")[0].at("name").get<std::string>());
+}
+
+TEST(ReplayCli, BadInputsFailWithAMessageAndWriteNothing) {
+  const std::string dir = temp_dir();
+  const std::string scenario = std::string(DTA_DATA_DIR) + "/verification/basic.txt";
+  const std::string out = dir + "/run.html";
+
+  // a missing scenario file (CLI11's check of the positional)
+  auto r = run_dta({"replay", dir + "/none.txt", "--out", out});
+  EXPECT_NE(0, r.exit_code);
+  EXPECT_LT(r.exit_code, 128) << r.err;
+  EXPECT_TRUE(has(r.err, "none.txt")) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+
+  // a malformed scenario: the reader's message names the file and line
+  const std::string bad = std::string(DTA_TESTS_DIR) + "/scenarios/malformed/area_zero_width.txt";
+  r = run_dta({"replay", bad, "--out", out});
+  EXPECT_EQ(1, r.exit_code) << r.err;
+  EXPECT_TRUE(has(r.err, "area_zero_width.txt")) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+
+  // an unknown allocator in the list
+  r = run_dta({"replay", scenario, "--allocator", "uf,zebra", "--out", out});
+  EXPECT_EQ(1, r.exit_code) << r.err;
+  EXPECT_TRUE(has(r.err, "zebra")) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+
+  // an empty allocator list
+  r = run_dta({"replay", scenario, "--allocator", "", "--out", out});
+  EXPECT_NE(0, r.exit_code) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+
+  // an --out that cannot be written: under a regular file, and in a missing folder
+  write_file(dir + "/file.txt", "x\n");
+  r = run_dta({"replay", scenario, "--out", dir + "/file.txt/run.html"});
+  EXPECT_EQ(1, r.exit_code) << r.err;
+  EXPECT_TRUE(has(r.err, "file.txt/run.html")) << r.err;
+  r = run_dta({"replay", scenario, "--out", dir + "/missing/run.html"});
+  EXPECT_EQ(1, r.exit_code) << r.err;
+  EXPECT_TRUE(has(r.err, "missing/run.html")) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/missing"));
+  // a folder as --out
+  r = run_dta({"replay", scenario, "--out", dir});
+  EXPECT_EQ(1, r.exit_code) << r.err;
+  EXPECT_TRUE(std::filesystem::is_directory(dir));
+}
+
+}  // namespace
+}  // namespace dta
