@@ -47,15 +47,20 @@ class LineReader {
     throw Error(name_ + ":" + std::to_string(line_number_) + ": " + what);
   }
 
-  // a non-negative integer token; `what` names it in the message
-  std::int64_t integer(std::string_view token, const std::string& what) const {
+  // a non-negative integer token; `what()` names it in the message, built only on an error (a
+  // string per number read made reading a large file, and every fuzz input, allocate per item)
+  template <typename What>
+  std::int64_t integer(std::string_view token, What&& what) const {
     std::int64_t v = 0;
-    if (!token.empty() && token[0] == '-') fail(what + " must be >= 0, got '" + std::string(token) + "'");
+    if (!token.empty() && token[0] == '-') fail(what() + " must be >= 0, got '" + std::string(token) + "'");
     const char* end = token.data() + token.size();
     const auto [ptr, ec] = std::from_chars(token.data(), end, v);
-    if (ec == std::errc::result_out_of_range) fail(what + " '" + std::string(token) + "' is out of range (above 2^63 - 1)");
-    if (ec != std::errc() || ptr != end) fail(what + " must be an integer, got '" + std::string(token) + "'");
+    if (ec == std::errc::result_out_of_range) fail(what() + " '" + std::string(token) + "' is out of range (above 2^63 - 1)");
+    if (ec != std::errc() || ptr != end) fail(what() + " must be an integer, got '" + std::string(token) + "'");
     return v;
+  }
+  std::int64_t integer(std::string_view token, const char* what) const {
+    return integer(token, [what] { return std::string(what); });
   }
 
  private:
@@ -110,10 +115,10 @@ MkpInstance read_mkp(std::istream& in, const std::string& name, bool& had_allow_
     if (!reader.next(t)) {
       reader.fail("the file ends after " + count_text(static_cast<std::size_t>(i), "item", "items") + " of " + std::to_string(n));
     }
-    const std::string item = "item " + std::to_string(i);
-    if (t.size() != 2) reader.fail(item + ": expected 'profit weight', got " + count_text(t.size(), "token", "tokens"));
-    const std::int64_t p = reader.integer(t[0], item + ": the profit");
-    const std::int64_t w = reader.integer(t[1], item + ": the weight");
+    const auto item = [i] { return "item " + std::to_string(i); };
+    if (t.size() != 2) reader.fail(item() + ": expected 'profit weight', got " + count_text(t.size(), "token", "tokens"));
+    const std::int64_t p = reader.integer(t[0], [&] { return item() + ": the profit"; });
+    const std::int64_t w = reader.integer(t[1], [&] { return item() + ": the weight"; });
     if (__builtin_add_overflow(psum, p, &psum)) reader.fail("the total profit overflows 64-bit integers");
     if (__builtin_add_overflow(wsum, w, &wsum)) reader.fail("the total weight overflows 64-bit integers");
     out.profits.push_back(p);
@@ -128,13 +133,14 @@ MkpInstance read_mkp(std::istream& in, const std::string& name, bool& had_allow_
   }
   std::int64_t csum = 0;
   for (std::size_t j = 0; j < t.size(); ++j) {
-    const std::int64_t c = reader.integer(t[j], "capacity " + std::to_string(j));
+    const std::int64_t c = reader.integer(t[j], [j] { return "capacity " + std::to_string(j); });
     if (__builtin_add_overflow(csum, c, &csum)) reader.fail("the total capacity overflows 64-bit integers");
     out.capacities.push_back(c);
   }
 
   // optional restrictions: allow i: j1 j2 ...
   std::vector<bool> seen;
+  bool any_restriction = false;
   while (reader.next(t)) {
     if (t[0] != "allow") reader.fail("expected an 'allow ITEM: KNAPSACK...' line or the end of the file, got '" + std::string(t[0]) + "'");
     if (t.size() < 2 || t[1].empty() || t[1].back() != ':') reader.fail("expected 'allow ITEM: KNAPSACK...' (the item number ends with ':')");
@@ -159,13 +165,11 @@ MkpInstance read_mkp(std::istream& in, const std::string& name, bool& had_allow_
       allowed[static_cast<std::size_t>(j)] = true;
     }
     out.allowed[row] = std::move(allowed);
+    // (knapsacks are distinct and exist, so a line listing m of them allows every one)
+    any_restriction = any_restriction || static_cast<std::int64_t>(t.size() - 2) < m;
   }
   had_allow_lines = !out.allowed.empty();
-  bool everything_allowed = true;
-  for (const std::vector<bool>& row : out.allowed) {
-    for (bool a : row) everything_allowed = everything_allowed && a;
-  }
-  if (everything_allowed) out.allowed.clear();
+  if (!any_restriction) out.allowed.clear();
   return out;
 }
 
