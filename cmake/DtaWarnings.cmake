@@ -30,12 +30,17 @@ if(DTA_SANITIZE_THREAD)
   target_link_options(dta_build_flags INTERFACE -fsanitize=thread)
 endif()
 
-# dta_add_test(NAME SOURCES... LIBS...): one GoogleTest executable registered with CTest.
+# dta_add_test(NAME SOURCES... LIBS... [LABELS...]): one GoogleTest executable registered with
+# CTest; LABELS go on each of its tests (`threaded`: runs threads, so scripts/sanitize.sh tsan runs it)
 function(dta_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main GTest::gmock dta_build_flags)
   target_compile_definitions(${name} PRIVATE
     DTA_DATA_DIR="${DTA_DATA_DIR}" DTA_TESTS_DIR="${PROJECT_SOURCE_DIR}/tests")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  set(properties TIMEOUT 600)
+  if(ARG_LABELS)
+    list(APPEND properties LABELS "${ARG_LABELS}")
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${properties})
 endfunction()

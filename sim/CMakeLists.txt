@@ -25,6 +25,8 @@ if(DTA_BUILD_TESTS)
       planner_test.cc
       intent_test.cc
       ssi_test.cc
-    LIBS dta_sim)
-  dta_add_test(harness_test SOURCES stats_test.cc harness_test.cc LIBS dta_sim nlohmann_json::nlohmann_json)
+    LIBS dta_sim
+    LABELS threaded)  # properties_test: the golden hash on 1 and 2 threads
+  dta_add_test(harness_test SOURCES stats_test.cc harness_test.cc LIBS dta_sim nlohmann_json::nlohmann_json
+    LABELS threaded)  # the harness on 2 threads
 endif()

@@ -6,23 +6,25 @@ target_link_libraries(dta_e2e_support PRIVATE dta_build_flags)
 
 dta_add_test(e2e_test
   SOURCES e2e/scenario_cli_test.cc e2e/solve_cli_test.cc e2e/solve_lap_cli_test.cc e2e/bench_cli_test.cc e2e/run_cli_test.cc e2e/tune_cli_test.cc e2e/oracle_cli_test.cc e2e/bad_input_test.cc
-  LIBS dta_e2e_support dta_model dta_solvers dta_sim nlohmann_json::nlohmann_json)
+          e2e/replay_cli_test.cc
+  LIBS dta_e2e_support dta_model dta_solvers dta_sim nlohmann_json::nlohmann_json
+  LABELS threaded)  # bench, tune, run and gap with --threads 2
 add_dependencies(e2e_test dta robot_api_example)
 
-# the benchmark harness survives SIGKILL at random points: restarted, it ends with the bytes
-# of an uninterrupted run
-add_test(NAME bench_kill_resume
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/harness/kill_resume.sh $<TARGET_FILE:dta> ${CMAKE_CURRENT_BINARY_DIR}/kill_resume)
-set_tests_properties(bench_kill_resume PROPERTIES TIMEOUT 300)
-
-# crash safety: `dta bench` (a reduced suite) and `dta tune` (tiny budget) SIGKILLed 50 times each
-# at random moments and restarted end with the bytes of an uninterrupted run (about 80 s)
+# crash safety: `dta bench` (a reduced suite, 1 and 2 threads) and `dta tune` (tiny budget)
+# SIGKILLed 50 times each at random moments and restarted end with the bytes of an
+# uninterrupted run (about 45 s); in the sanitizer builds, 10 kills each (the program is 2-10x
+# slower there, and the kill points scale with it)
+set(dta_kills 50)
+if(DTA_SANITIZE OR DTA_SANITIZE_THREAD)
+  set(dta_kills 10)
+endif()
 add_test(NAME bench_tune_kill_resume
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/harness/kill_bench_tune.sh $<TARGET_FILE:dta> ${CMAKE_CURRENT_BINARY_DIR}/kill_bench_tune 50)
-set_tests_properties(bench_tune_kill_resume PROPERTIES TIMEOUT 240)
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/harness/kill_bench_tune.sh $<TARGET_FILE:dta> ${CMAKE_CURRENT_BINARY_DIR}/kill_bench_tune ${dta_kills})
+set_tests_properties(bench_tune_kill_resume PROPERTIES TIMEOUT 600 LABELS threaded)
 
 # determinism: the golden hashes of tests/golden/hashes.txt (runs of every allocator, a bench on
 # 1 and 2 threads, each repeated); scripts/determinism.sh checks them on Release and Debug
 add_test(NAME golden_hashes
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden_hashes.sh $<TARGET_FILE:dta> ${CMAKE_CURRENT_BINARY_DIR}/golden_hashes)
-set_tests_properties(golden_hashes PROPERTIES TIMEOUT 120)
+set_tests_properties(golden_hashes PROPERTIES TIMEOUT 300 LABELS threaded)

@@ -11,5 +11,6 @@ target_link_libraries(dta_tuning PUBLIC dta_sim dta_model PRIVATE dta::nlopt TBB
 if(DTA_BUILD_TESTS)
   dta_add_test(tuning_test
     SOURCES params_test.cc search_test.cc paired_stats_test.cc tuner_test.cc
-    LIBS dta_tuning nlohmann_json::nlohmann_json)
+    LIBS dta_tuning nlohmann_json::nlohmann_json
+    LABELS threaded)  # the pool evaluator on 2 threads
 endif()

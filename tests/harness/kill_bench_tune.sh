@@ -4,7 +4,6 @@
 # the bytes of an uninterrupted run (no row lost, none duplicated, none torn). After every kill,
 # every final output file that exists must already be complete (equal to the uninterrupted
 # run's): final files are written to a temporary name and renamed.
-# The same scheme as tests/harness/kill_resume.sh (bench only, 14 kills), for both commands.
 #   kill_bench_tune.sh DTA_BINARY WORK_DIR [KILLS]
 set -u
 dta="$1"
@@ -75,6 +74,10 @@ kill_loop() {
   for f in $finals; do
     if ! cmp "$ref/$f" "$dir/$f"; then echo "FAIL: $name: $f differs after the kills"; status=1; fi
   done
+  # no temporary file of a killed writer is left (model/file_io's atomic write)
+  local leftovers
+  leftovers=$(find "$dir" -name '*.tmp[0-9]*' | head -5)
+  if [ -n "$leftovers" ]; then echo "FAIL: $name: temporary files left after the kills: $leftovers"; status=1; fi
   # the tune log's rows, apart from their clock columns, are part of the result too (the bench
   # log's row order depends on the threads; its rows are runs.csv's)
   if [ "$name" = tune ] && ! cmp <(strip_times "$ref/$log") <(strip_times "$dir/$log"); then
