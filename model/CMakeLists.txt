@@ -16,7 +16,7 @@ target_link_libraries(dta_model PRIVATE dta_build_flags)
 
 if(DTA_BUILD_TESTS)
   dta_add_test(model_test
-    SOURCES capability_test.cc capability_data_test.cc scenario_io_test.cc utility_test.cc config_test.cc config_write_test.cc random_test.cc generator_test.cc
+    SOURCES capability_test.cc capability_data_test.cc scenario_io_test.cc utility_test.cc config_test.cc config_write_test.cc random_test.cc generator_test.cc file_io_test.cc
     LIBS dta_model)
 endif()
 

@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -49,6 +50,60 @@ std::string read_file_text(const std::string& path) {
   return text;
 }
 
+namespace {
+
+// removes the temporary files `NAME.tmpPID` beside `path` that a killed writer left (its
+// process no longer exists); a live writer's file is left alone
+void remove_stale_temporaries(const std::filesystem::path& path) {
+  const std::string prefix = path.filename().string() + ".tmp";
+  std::error_code ec;
+  const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+  for (std::filesystem::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::string digits = name.substr(prefix.size());
+    if (digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) continue;
+    const auto pid = static_cast<pid_t>(std::stol(digits));
+    if (pid > 0 && ::kill(pid, 0) != 0 && errno == ESRCH) ::unlink(it->path().c_str());
+  }
+}
+
+// writes `text` into an unnamed file of the folder of `path` (O_TMPFILE), then names it and
+// renames it over `path`: a writer killed before the rename leaves nothing behind. False when
+// the file system cannot make unnamed files (the caller then uses a named temporary file).
+bool write_unnamed_then_rename(const std::string& path, std::string_view text, bool durable) {
+#ifdef O_TMPFILE
+  const std::filesystem::path p(path);
+  const std::string folder = p.has_parent_path() ? p.parent_path().string() : std::string(".");
+  const int fd = ::open(folder.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0644);
+  if (fd < 0) return false;
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  write_all(fd, text, path);
+  if (durable && ::fsync(fd) != 0) throw Error(path + ": cannot write: " + std::strerror(errno));
+  // the name exists only between these two calls
+  const std::string tmp = path + ".tmp" + std::to_string(::getpid());
+  const std::string self = "/proc/self/fd/" + std::to_string(fd);
+  ::unlink(tmp.c_str());
+  if (::linkat(AT_FDCWD, self.c_str(), AT_FDCWD, tmp.c_str(), AT_SYMLINK_FOLLOW) != 0) return false;
+  if (::rename(tmp.c_str(), path.c_str()) != 0) {
+    const std::string why = std::strerror(errno);
+    ::unlink(tmp.c_str());
+    throw Error(path + ": cannot rename into place: " + why);
+  }
+  return true;
+#else
+  (void)path;
+  (void)text;
+  (void)durable;
+  return false;
+#endif
+}
+
+}  // namespace
+
 void write_file_atomically(const std::string& path_in, std::string_view text, bool durable) {
   // a symbolic link (/dev/stdout, a user's link) is followed: the rename replaces the file it
   // points to, never the link
@@ -74,6 +129,10 @@ void write_file_atomically(const std::string& path_in, std::string_view text, bo
     if (::close(dev) != 0) throw Error(path + ": cannot write: " + std::strerror(errno));
     return;
   }
+  remove_stale_temporaries(path);
+  if (write_unnamed_then_rename(path, text, durable)) return;
+  // a named temporary file, renamed into place (a kill before the rename leaves it behind, for
+  // the next write of the same file to remove)
   const std::string tmp = path + ".tmp" + std::to_string(::getpid());
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) throw Error(path + ": cannot write: " + std::strerror(errno));

@@ -12,9 +12,12 @@ namespace dta {
 std::string read_file_text(const std::string& path);
 
 // Writes `text` to `path` atomically (a temporary file in the same folder, then rename), so a
-// reader never sees half a file; `durable` also fsyncs it before the rename (power loss). A
-// symbolic link is followed (the file it names is replaced); a device or pipe such as /dev/full
-// or /dev/stdout is written in place.
+// reader never sees half a file; `durable` also fsyncs it before the rename (power loss). The
+// temporary file is unnamed (O_TMPFILE) until just before the rename, so a writer killed
+// meanwhile leaves nothing; where the file system cannot, it is `path.tmpPID`, and a stale one
+// of a dead process is removed by the next write of `path`. A symbolic link is followed (the
+// file it names is replaced); a device or pipe such as /dev/full or /dev/stdout is written in
+// place.
 void write_file_atomically(const std::string& path, std::string_view text, bool durable = true);
 
 // Writes all of `text` to the open descriptor `fd`, retrying short writes and EINTR (with

@@ -1,0 +1,97 @@
+// Whole-file reads and atomic writes: contents, replaced files, no temporary file left behind,
+// stale temporaries of killed writers removed, live writers' left alone, errors named.
+#include "model/file_io.h"
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "model/error.h"
+
+namespace dta {
+namespace {
+
+namespace fs = std::filesystem;
+
+// a fresh folder under the system's temporary folder
+fs::path fresh_folder(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("dta_file_io_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::vector<std::string> names_in(const fs::path& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : fs::directory_iterator(dir)) out.push_back(e.path().filename().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+void touch(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
+
+// the PID of a process that has exited (a child that was reaped)
+pid_t dead_pid() {
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  return child;
+}
+
+TEST(FileIo, WriteThenReadGivesTheTextAndNoOtherFile) {
+  const fs::path dir = fresh_folder("write");
+  const std::string path = (dir / "out.csv").string();
+  write_file_atomically(path, "a,b\n1,2\n");
+  EXPECT_EQ("a,b\n1,2\n", read_file_text(path));
+  write_file_atomically(path, "replaced\n", false);
+  EXPECT_EQ("replaced\n", read_file_text(path));
+  EXPECT_EQ(std::vector<std::string>{"out.csv"}, names_in(dir));
+  fs::remove_all(dir);
+}
+
+TEST(FileIo, StaleTemporaryOfAKilledWriterIsRemovedOnTheNextWrite) {
+  const fs::path dir = fresh_folder("stale");
+  const std::string stale = "runs.csv.tmp" + std::to_string(dead_pid());
+  // a live writer's (the parent process) of the same file, another file's, not a PID
+  const std::string live = "runs.csv.tmp" + std::to_string(::getppid());
+  const std::string other = "tables.md.tmp" + std::to_string(dead_pid());
+  touch(dir / stale, "half a fi");
+  touch(dir / live, "being written");
+  touch(dir / other, "other");
+  touch(dir / "runs.csv.tmpx1", "not a pid");
+  write_file_atomically((dir / "runs.csv").string(), "whole\n");
+  std::vector<std::string> expected = {"runs.csv", live, other, "runs.csv.tmpx1"};
+  std::sort(expected.begin(), expected.end());
+  EXPECT_EQ(expected, names_in(dir));
+  EXPECT_EQ("whole\n", read_file_text((dir / "runs.csv").string()));
+  fs::remove_all(dir);
+}
+
+TEST(FileIo, ErrorsNameThePathAndTheReason) {
+  const fs::path dir = fresh_folder("errors");
+  const std::string missing = (dir / "none" / "out.csv").string();
+  try {
+    write_file_atomically(missing, "x");
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(missing + ": cannot write: No such file or directory", std::string(e.what()));
+  }
+  try {
+    read_file_text(dir.string());
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(dir.string() + ": cannot read: is a folder, not a file", std::string(e.what()));
+  }
+  EXPECT_TRUE(names_in(dir).empty());
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace dta
