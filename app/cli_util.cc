@@ -46,6 +46,23 @@ Area parse_area(const std::string& text) {
   return a;
 }
 
+void reject_negative_unsigned(CLI::App& app) {
+  // (an empty name keeps the help text as it was)
+  const CLI::Validator non_negative(
+      [](std::string& value) -> std::string {
+        const std::size_t first = value.find_first_not_of(" \t");
+        if (first != std::string::npos && value[first] == '-') {
+          return "must be a non-negative integer, got '" + value + "'";
+        }
+        return {};
+      },
+      "", "");
+  for (CLI::Option* option : app.get_options()) {
+    if (option->get_type_name().rfind("UINT", 0) == 0) option->check(non_negative);
+  }
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) reject_negative_unsigned(*sub);
+}
+
 void make_folder(const std::string& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);

@@ -2,6 +2,7 @@
 // capability data, so the same flag means the same thing everywhere.
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
 
@@ -25,5 +26,10 @@ Area parse_area(const std::string& text);
 
 // the output folder, made if missing; a path that cannot be a folder is a dta::Error
 void make_folder(const std::string& dir);
+
+// Every option of `app` and its subcommands that reads an unsigned number (seeds, counts: type
+// UINT) rejects a negative one with "--seed: must be a non-negative integer, got '-1'"
+// (CLI11 would read -1 as 2^64 - 1); main calls it once after adding the subcommands.
+void reject_negative_unsigned(CLI::App& app);
 
 }  // namespace dta::app

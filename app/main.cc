@@ -4,6 +4,7 @@
 #include <exception>
 #include <iostream>
 
+#include "app/cli_util.h"
 #include "app/commands.h"
 #include "model/error.h"
 
@@ -25,6 +26,7 @@ int main(int argc, char** argv) {
   dta::app::add_oracle_commands(root, global);
   dta::app::add_plot_commands(root, global);
   dta::app::add_replay_commands(root, global);
+  dta::app::reject_negative_unsigned(root);
 
   try {
     root.parse(argc, argv);

@@ -219,6 +219,22 @@ std::vector<Case> cases() {
   file_cases("plot --config", {"plot", results, "--out", out, "--config"}, {}, out, true);
   add("plot out under a file", {"plot", results, "--out", nested});
 
+  // negative seeds: CLI11 alone reads -1 into an unsigned seed as 2^64 - 1
+  add("run seed negative", {"run", good, "--seed", "-1", "--out", out + ".csv"}, out + ".csv");
+  add("utility seed negative", {"utility", "--scenario", good, "--robot", "0", "--time", "1", "--seed", "-1"});
+  add("generate seed negative", {"generate", "--caps", "ANY", "--seed", "-1", "--out", out}, out);
+  add("bench seed negative", {"bench", "comparison", "--seed", "-1", "--out", out}, out);
+  add("gap seed negative", {"gap", "--family", "ANY", "--seed", "-1", "--no-lp", "--out", out}, out);
+  add("hardness reduce seed negative", {"hardness", "reduce", "--seed", "-3", "--out", out}, out);
+  add("hardness growth seed negative", {"hardness", "growth", "--seed", "-1", "--out", out}, out);
+  add("hardness online seed negative", {"hardness", "online", "--seed", " -1", "--no-lp", "--out", out}, out);
+  add("tune seed negative", {"tune", "--seed", "-1", "--out", out}, out);
+  add("eval seed negative", {"eval", "--seed", "-1"});
+  add("eval run-seed negative", {"eval", "--run-seed", "-1"});
+  add("instance generate seed negative", {"instance", "generate", "--problem", "kp", "--seed", "-1", "--out", out + ".kp"},
+      out + ".kp");
+  add("replay seed negative", {"replay", good, "--seed", "-1", "--out", out + ".html"}, out + ".html");
+
   // the global option and the root
   add("root unknown subcommand", {"nope"});
   add("root no subcommand", {});
@@ -272,6 +288,13 @@ std::string case_name(const ::testing::TestParamInfo<Case>& info) {
 INSTANTIATE_TEST_SUITE_P(EveryCommand, BadInput, ::testing::ValuesIn(cases()), case_name);
 
 // standard output on a full disk: every printing command says so and fails
+// the negative seed's message names the flag and the value
+TEST(BadInputSeed, NegativeSeedNamesTheFlagAndTheValue) {
+  const auto r = run_dta({"bench", "comparison", "--seed", "-1", "--out", temp_dir() + "/out"});
+  EXPECT_EQ(105, r.exit_code) << r.err;  // CLI11's ValidationError
+  EXPECT_EQ("--seed: must be a non-negative integer, got '-1'", lines(r.err).at(0)) << r.err;
+}
+
 TEST(BadInputStdout, FullDiskIsAnErrorForEveryPrintingCommand) {
   const std::string good = inputs() + "/good.txt";
   const std::vector<std::string> commands = {
