@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <string>
 #include <utility>
@@ -214,6 +215,10 @@ class CoreSolver {
   };
 
   void find_break();
+  // median of three items of [lo, hi] at pseudo-random positions: input already sorted by
+  // efficiency (as the multiple knapsack passes it), and the order a partition leaves behind,
+  // would make fixed positions (first, middle, last) a bad pivot again and again
+  Item pick_pivot(std::size_t lo, std::size_t hi);
   void greedy_incumbent();
   bool next_right_available();
   bool next_left_available();
@@ -266,6 +271,7 @@ class CoreSolver {
   std::vector<State> scratch_;
   std::vector<HistNode> arena_;
   std::size_t gc_threshold_ = std::size_t{1} << 22;
+  std::uint64_t pivot_seed_ = 0x9e3779b97f4a7c15ULL;  // state of pick_pivot's generator
   std::int64_t nodes_ = 0;
 
   // the cardinality bound (Martello, Pisinger & Toth 1999), switched on when the state lists
@@ -292,6 +298,24 @@ class CoreSolver {
   void best_swap_incumbent();
 };
 
+Item CoreSolver::pick_pivot(std::size_t lo, std::size_t hi) {
+  const std::size_t span = hi - lo + 1;
+  auto draw = [&]() {
+    // xorshift64: deterministic, cheap
+    pivot_seed_ ^= pivot_seed_ << 13;
+    pivot_seed_ ^= pivot_seed_ >> 7;
+    pivot_seed_ ^= pivot_seed_ << 17;
+    return items_[lo + static_cast<std::size_t>(pivot_seed_ % span)];
+  };
+  Item a = draw();
+  Item b = draw();
+  Item c = draw();
+  if (more_efficient(b, a)) std::swap(a, b);
+  if (more_efficient(c, b)) std::swap(b, c);
+  if (more_efficient(b, a)) std::swap(a, b);
+  return b;
+}
+
 // partition around the break item (Pisinger's partial sorting): only the intervals the break
 // item lies in are split further; the rest wait on the two stacks
 void CoreSolver::find_break() {
@@ -309,15 +333,7 @@ void CoreSolver::find_break() {
       sorted_hi = hi;
       break;
     }
-    // median of three as pivot
-    const std::size_t mid = lo + (hi - lo) / 2;
-    Item a = items_[lo];
-    Item b = items_[mid];
-    Item c = items_[hi];
-    if (more_efficient(b, a)) std::swap(a, b);
-    if (more_efficient(c, b)) std::swap(b, c);
-    if (more_efficient(b, a)) std::swap(a, b);
-    const Item pivot = b;
+    const Item pivot = pick_pivot(lo, hi);
     // three-way partition: [lo, i) more efficient, [i, j) equal, [j, hi] less efficient
     std::size_t i = lo;
     std::size_t j = lo;
@@ -438,8 +454,7 @@ void CoreSolver::refill(bool right) {
     std::size_t hi = keep_end - 1;
     // split until small: right side keeps the more efficient part, left the less efficient
     while (hi - lo >= kChunk) {
-      const std::size_t mid = lo + (hi - lo) / 2;
-      const Item pivot = items_[mid];
+      const Item pivot = pick_pivot(lo, hi);
       std::size_t i = lo;
       std::size_t j = lo;
       std::size_t k = hi + 1;

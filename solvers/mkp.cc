@@ -72,8 +72,21 @@ Core build_core(const MkpInstance& in) {
     }
     active.push_back(i);
   }
-  // decreasing efficiency, then decreasing weight, then index (deterministic)
-  std::sort(active.begin(), active.end(), [&](int a, int b) {
+  // decreasing efficiency, then decreasing weight, then index (deterministic); the ratio in
+  // floating point decides when it is clearly apart, the exact cross product otherwise
+  struct Key {
+    double e;
+    int i;
+  };
+  std::vector<Key> keys(active.size());
+  for (std::size_t q = 0; q < active.size(); ++q) {
+    const int i = active[q];
+    keys[q] = {static_cast<double>(in.profits[sz(i)]) / static_cast<double>(in.weights[sz(i)]), i};
+  }
+  std::sort(keys.begin(), keys.end(), [&](const Key& ka, const Key& kb) {
+    if (ka.e > kb.e * (1.0 + 1e-9)) return true;
+    if (kb.e > ka.e * (1.0 + 1e-9)) return false;
+    const int a = ka.i, b = kb.i;
     const std::int64_t pa = in.profits[sz(a)], wa = in.weights[sz(a)];
     const std::int64_t pb = in.profits[sz(b)], wb = in.weights[sz(b)];
     if (more_efficient(pa, wa, pb, wb)) return true;
@@ -81,6 +94,7 @@ Core build_core(const MkpInstance& in) {
     if (wa != wb) return wa > wb;
     return a < b;
   });
+  for (std::size_t q = 0; q < active.size(); ++q) active[q] = keys[q].i;
   c.n = static_cast<int>(active.size());
   c.orig = active;
   c.w.resize(sz(c.n));
@@ -99,6 +113,23 @@ Core build_core(const MkpInstance& in) {
   // since two knapsacks with equal residual capacity and equal columns are interchangeable
   c.bin_class.assign(sz(c.m), -1);
   int classes = 0;
+  if (in.allowed.empty()) {
+    // no restrictions: the items fitting j are those of weight <= c_j, nested sets, so two
+    // columns are equal when they hold as many items
+    std::vector<int> fitting(sz(c.m), 0);
+    for (int k = 0; k < c.n; ++k) {
+      for (int j = 0; j < c.m; ++j) fitting[sz(j)] += c.allow[sz(k) * sz(c.m) + sz(j)];
+    }
+    for (int j = 0; j < c.m; ++j) {
+      if (c.bin_class[sz(j)] >= 0) continue;
+      c.bin_class[sz(j)] = classes;
+      for (int j2 = j + 1; j2 < c.m; ++j2) {
+        if (c.bin_class[sz(j2)] < 0 && fitting[sz(j2)] == fitting[sz(j)]) c.bin_class[sz(j2)] = classes;
+      }
+      ++classes;
+    }
+    return c;
+  }
   for (int j = 0; j < c.m; ++j) {
     if (c.bin_class[sz(j)] >= 0) continue;
     c.bin_class[sz(j)] = classes;
@@ -424,7 +455,7 @@ bool many_subsets(const Core& c, int j, std::int64_t limit) {
 // most 8 items per knapsack on average, or else every knapsack but the largest with at most 5
 // million fitting subsets), item branching otherwise
 bool use_bin_completion(const Core& c, const MkpOptions& o) {
-  if (o.search == MkpSearch::Items) return false;
+  if (o.search == MkpSearch::Items || o.search == MkpSearch::Knapsacks) return false;
   const bool fits = c.n <= 64 && c.m <= 64 && c.m >= 2;
   if (o.search == MkpSearch::BinCompletion || !fits) return fits;
   // at most 8 items per knapsack on average: the reduced-cost test keeps the subsets few
@@ -478,6 +509,22 @@ class Search {
   // placements in split_bin_ (per item of sel), the residuals in split_res_
   bool split(const std::vector<int>& sel);
   bool pack(std::size_t t, std::int64_t suffix);
+  // knapsack-by-knapsack search (Pisinger's mulknap): item i into the first open knapsack or
+  // out of it (and out of its empty twins)
+  void run_knapsacks();
+  // second pass of the split: each knapsack the subset sums left short is refilled by a 0-1
+  // knapsack over its own items and the items placed nowhere (bin, residuals r, value v)
+  void refill_knapsacks(std::vector<int>& bin, std::vector<std::int64_t>& r, std::int64_t& v);
+  // incumbent from one 0-1 knapsack per knapsack in turn (smallest first, then largest
+  // first), each over the items the previous ones left
+  void sequential_fill();
+  // the bound test of the node just evaluated: items that cannot be in a solution better than
+  // the incumbent leave the subtree (marked used_, recorded on trail_); needs brk_ >= 0
+  void reduce_items(std::int64_t bound);
+  // the first knapsack position (in kord_) some item of rem_ may enter, m if none
+  int first_open_position() const;
+  // i may enter knapsack j on this path: allowed there and not excluded by branching
+  bool may_enter(int i, int j) const { return c_.allowed(i, j) && kpos_[sz(j)] >= from_[sz(i)]; }
   void consider(const std::vector<int>& bin, std::int64_t value);
   bool limit_hit();
 
@@ -492,7 +539,20 @@ class Search {
   std::vector<int> children_;
   std::vector<Frame> stack_;
   int first_item_ = 0;
-  std::vector<std::uint8_t> used_;  // items placed by bin completion
+  std::vector<std::uint8_t> used_;  // items placed by bin completion or the knapsack search
+  // knapsack search: knapsacks by increasing capacity (kord_), the position of each (kpos_),
+  // per item the first position it may still enter (from_: 0 unless excluded by branching)
+  bool knapsacks_mode_ = false;
+  std::vector<int> kord_;
+  std::vector<int> kpos_;
+  std::vector<int> from_;
+  std::vector<int> trail_;  // items removed by reduce_items, undone per node
+  // the break item of the last evaluate's surrogate (-1: none, everything fitted), the profit
+  // and weight of the items before it and the surrogate capacity
+  int brk_ = -1;
+  std::int64_t brk_psum_ = 0;
+  std::int64_t brk_wsum_ = 0;
+  std::int64_t brk_cap_ = 0;
   const std::vector<std::int64_t>* parent_lam_ = nullptr;
 
   // bin completion state
@@ -662,7 +722,7 @@ std::int64_t Search::evaluate(int k) {
   for (int i = k; i < c_.n; ++i) {
     if (used_[sz(i)]) continue;
     for (int j = 0; j < c_.m; ++j) {
-      if (c_.allowed(i, j) && c_.w[sz(i)] <= res_[sz(j)]) {
+      if (may_enter(i, j) && c_.w[sz(i)] <= res_[sz(j)]) {
         rem_.push_back(i);
         break;
       }
@@ -681,7 +741,7 @@ std::int64_t Search::evaluate(int k) {
     wlist_.clear();
     std::int64_t s = 0;
     for (int i : rem_) {
-      if (c_.allowed(i, j) && c_.w[sz(i)] <= res_[sz(j)]) {
+      if (may_enter(i, j) && c_.w[sz(i)] <= res_[sz(j)]) {
         wlist_.push_back(c_.w[sz(i)]);
         s += c_.w[sz(i)];
       }
@@ -697,10 +757,15 @@ std::int64_t Search::evaluate(int k) {
   // Dantzig bound on the surrogate knapsack (rem_ is in efficiency order)
   std::int64_t wsum = 0, psum = 0;
   std::int64_t dantzig = -1;
+  brk_ = -1;
   for (int i : rem_) {
     if (wsum + c_.w[sz(i)] > cap_sum) {
       const i128 frac = static_cast<i128>(cap_sum - wsum) * c_.p[sz(i)] / c_.w[sz(i)];
       dantzig = psum + static_cast<std::int64_t>(frac);
+      brk_ = i;
+      brk_psum_ = psum;
+      brk_wsum_ = wsum;
+      brk_cap_ = cap_sum;
       break;
     }
     wsum += c_.w[sz(i)];
@@ -742,6 +807,8 @@ std::int64_t Search::evaluate(int k) {
         v += c_.p[sz(sorted_[t])];
       }
     }
+    if (!full && knapsacks_mode_) refill_knapsacks(bin, pres_, v);
+    if (!full && knapsacks_mode_ && nodes <= 1) sequential_fill();
     if (!full) v += greedy_fill(c_, bin, pres_, rem_);
     consider(bin, v);
     if (bound <= best_value) return bound;
@@ -817,7 +884,7 @@ std::int64_t Search::lagrangian(int iterations, std::int64_t target, std::int64_
         kp.capacity = res_[sz(j)];
         for (int i : rem_) {
           const std::int64_t rp = S * c_.p[sz(i)] - lam_[sz(i)];
-          if (rp > 0 && c_.allowed(i, j) && c_.w[sz(i)] <= res_[sz(j)]) {
+          if (rp > 0 && may_enter(i, j) && c_.w[sz(i)] <= res_[sz(j)]) {
             kp.profits.push_back(rp);
             kp.weights.push_back(c_.w[sz(i)]);
             kp_items.push_back(i);
@@ -906,6 +973,13 @@ void Search::run() {
   count_.assign(sz(n), 0);
   lr_pick_.assign(sz(n), -1);
   used_.assign(sz(n), 0);
+  from_.assign(sz(n), 0);
+  kord_.resize(sz(m));
+  std::iota(kord_.begin(), kord_.end(), 0);
+  std::stable_sort(kord_.begin(), kord_.end(),
+                   [&](int a, int b) { return c_.cap[sz(a)] < c_.cap[sz(b)]; });
+  kpos_.assign(sz(m), 0);
+  for (int t = 0; t < m; ++t) kpos_[sz(kord_[sz(t)])] = t;
   {
     // scaled profits must stay far from overflow
     std::int64_t ps = 0;
@@ -968,6 +1042,11 @@ void Search::run() {
     run_bin_completion(kInf);
     return;
   }
+  if (opt_.search != MkpSearch::Items) {
+    knapsacks_mode_ = true;
+    run_knapsacks();
+    return;
+  }
   open(0, kInf);
   std::int64_t root_bound = stack_.empty() ? best_value : stack_.front().bound;
   while (!stack_.empty()) {
@@ -1008,6 +1087,243 @@ void Search::run() {
   upper_bound = best_value;
   if (!complete) {
     for (const Frame& f : stack_) upper_bound = std::max(upper_bound, f.bound);
+    upper_bound = std::min(upper_bound, std::max(root_bound, best_value));
+  }
+}
+
+void Search::refill_knapsacks(std::vector<int>& bin, std::vector<std::int64_t>& r,
+                              std::int64_t& v) {
+  KnapsackInstance kp;
+  std::vector<int> items;
+  for (int j : kord_) {
+    if (r[sz(j)] == 0 || res_[sz(j)] == 0) continue;
+    kp.profits.clear();
+    kp.weights.clear();
+    items.clear();
+    kp.capacity = res_[sz(j)];
+    std::int64_t now = 0;  // profit the split put into j
+    for (int i : rem_) {
+      const int b = bin[sz(i)];
+      if (b == j) now += c_.p[sz(i)];
+      if ((b == j || b < 0) && c_.allowed(i, j) && c_.w[sz(i)] <= kp.capacity) {
+        kp.profits.push_back(c_.p[sz(i)]);
+        kp.weights.push_back(c_.w[sz(i)]);
+        items.push_back(i);
+      }
+    }
+    if (items.empty()) continue;
+    std::int64_t z = 0;
+    kp_sel_.clear();
+    if (items.size() > 64 ||
+        !small_kp_.solve(kp.profits, kp.weights, kp.capacity, 20'000, z, kp_sel_)) {
+      const KnapsackResult kr = solve_knapsack(kp);
+      z = kr.value;
+      kp_sel_ = kr.selected;
+    }
+    if (z <= now) continue;
+    for (int i : items) {
+      if (bin[sz(i)] == j) bin[sz(i)] = -1;
+    }
+    std::int64_t load = 0;
+    for (int t : kp_sel_) {
+      bin[sz(items[sz(t)])] = j;
+      load += c_.w[sz(items[sz(t)])];
+    }
+    r[sz(j)] = res_[sz(j)] - load;
+    v += z - now;
+  }
+}
+
+void Search::sequential_fill() {
+  KnapsackInstance kp;
+  std::vector<int> items;
+  for (int pass = 0; pass < 2; ++pass) {
+    std::vector<int> bin = bin_;
+    std::int64_t v = value_;
+    for (int t = 0; t < c_.m; ++t) {
+      const int j = kord_[sz(pass == 0 ? t : c_.m - 1 - t)];
+      kp.profits.clear();
+      kp.weights.clear();
+      items.clear();
+      kp.capacity = res_[sz(j)];
+      for (int i : rem_) {
+        if (bin[sz(i)] < 0 && c_.allowed(i, j) && c_.w[sz(i)] <= kp.capacity) {
+          kp.profits.push_back(c_.p[sz(i)]);
+          kp.weights.push_back(c_.w[sz(i)]);
+          items.push_back(i);
+        }
+      }
+      if (items.empty()) continue;
+      const KnapsackResult kr = solve_knapsack(kp);
+      for (int q : kr.selected) bin[sz(items[sz(q)])] = j;
+      v += kr.value;
+    }
+    consider(bin, v);
+  }
+}
+
+void Search::reduce_items(std::int64_t bound) {
+  if (brk_ < 0 || bound <= best_value) return;
+  const std::int64_t pb = c_.p[sz(brk_)], wb = c_.w[sz(brk_)];
+  // x_i = 1 for an item past the break item: the Dantzig bound drops by w_i e - p_i
+  // (e = pb / wb); below best + 1 the item cannot be in a better solution
+  bool past = false;
+  std::size_t kept = 0;
+  for (std::size_t q = 0; q < rem_.size(); ++q) {
+    const int i = rem_[q];
+    if (i == brk_) past = true;
+    bool drop = false;
+    if (past && i != brk_) {
+      const i128 lhs =
+          static_cast<i128>(value_ + brk_psum_ + c_.p[sz(i)] - best_value - 1) * wb +
+          static_cast<i128>(brk_cap_ - brk_wsum_ - c_.w[sz(i)]) * pb;
+      drop = lhs < 0;
+    }
+    if (drop) {
+      used_[sz(i)] = 1;
+      trail_.push_back(i);
+    } else {
+      rem_[kept++] = i;
+    }
+  }
+  rem_.resize(kept);
+}
+
+int Search::first_open_position() const {
+  for (int t = 0; t < c_.m; ++t) {
+    const int j = kord_[sz(t)];
+    if (res_[sz(j)] == 0) continue;
+    for (int i : rem_) {
+      if (may_enter(i, j) && c_.w[sz(i)] <= res_[sz(j)]) return t;
+    }
+  }
+  return c_.m;
+}
+
+void Search::run_knapsacks() {
+  struct KFrame {
+    int item = 0;            // branched on: into knapsack `bin`, then out of it
+    int bin = 0;             // the knapsack
+    int next_from = 0;       // from_ of the item in the second child
+    int saved_from = 0;      // its from_ before
+    int stage = 0;           // 0: first child next, 1: second child next, 2: done
+    std::size_t trail = 0;   // trail_ size before this node's reductions
+    std::int64_t bound = 0;  // bound of this node
+    std::vector<std::int64_t> lam;  // lagrangian multipliers reached here (may be empty)
+  };
+  std::vector<KFrame> st;
+  std::vector<int> items;
+  KnapsackInstance kp;
+  // evaluate the node of the current state; push it if it must be branched on
+  auto open = [&](std::int64_t parent_bound) {
+    parent_lam_ = st.empty() ? nullptr : &st.back().lam;
+    const std::int64_t b = std::min(parent_bound, evaluate(0));
+    if (b <= best_value || rem_.empty()) return;
+    KFrame f;
+    f.trail = trail_.size();
+    f.bound = b;
+    if (lr_enabled_ && !lam_.empty()) f.lam = lam_;
+    lam_.clear();
+    reduce_items(b);
+    const int t = first_open_position();
+    if (t >= c_.m) {
+      // every item left was reduced away: the incumbent is the best of this subtree
+      consider(bin_, value_);
+      for (std::size_t q = f.trail; q < trail_.size(); ++q) used_[sz(trail_[q])] = 0;
+      trail_.resize(f.trail);
+      return;
+    }
+    const int j = kord_[sz(t)];
+    // the item to branch on: the most efficient one of the best filling of knapsack j alone
+    kp.profits.clear();
+    kp.weights.clear();
+    kp.capacity = res_[sz(j)];
+    items.clear();
+    for (int i : rem_) {
+      if (may_enter(i, j) && c_.w[sz(i)] <= kp.capacity) {
+        kp.profits.push_back(c_.p[sz(i)]);
+        kp.weights.push_back(c_.w[sz(i)]);
+        items.push_back(i);
+      }
+    }
+    int pick = items.front();
+    std::int64_t z = 0;
+    kp_sel_.clear();
+    if (items.size() > 64 ||
+        !small_kp_.solve(kp.profits, kp.weights, kp.capacity, 20'000, z, kp_sel_)) {
+      kp_sel_ = solve_knapsack(kp).selected;
+    }
+    if (!kp_sel_.empty()) pick = items[sz(*std::min_element(kp_sel_.begin(), kp_sel_.end()))];
+    f.item = pick;
+    f.bin = j;
+    f.saved_from = from_[sz(pick)];
+    // symmetry: when j and the knapsacks after it are empty twins (same capacity, same allowed
+    // items) and no item is excluded from part of that run, leaving the item out of j leaves
+    // it out of all of them (a solution with it in a twin is a solution with it in j)
+    int e = t;
+    if (opt_.symmetry && res_[sz(j)] == c_.cap[sz(j)]) {
+      while (e + 1 < c_.m) {
+        const int j2 = kord_[sz(e + 1)];
+        if (c_.bin_class[sz(j2)] != c_.bin_class[sz(j)] || c_.cap[sz(j2)] != c_.cap[sz(j)] ||
+            res_[sz(j2)] != c_.cap[sz(j2)])
+          break;
+        ++e;
+      }
+      for (int i = 0; i < c_.n && e > t; ++i) {
+        if (!used_[sz(i)] && from_[sz(i)] > t && from_[sz(i)] <= e) e = t;
+      }
+    }
+    f.next_from = e + 1;
+    st.push_back(std::move(f));
+  };
+
+  open(kInf);
+  const std::int64_t root_bound = st.empty() ? best_value : st.front().bound;
+  while (!st.empty()) {
+    KFrame& f = st.back();
+    const int i = f.item;
+    if (f.stage == 1) {
+      // undo the first child
+      used_[sz(i)] = 0;
+      bin_[sz(i)] = -1;
+      res_[sz(f.bin)] += c_.w[sz(i)];
+      value_ -= c_.p[sz(i)];
+    } else if (f.stage == 2) {
+      from_[sz(i)] = f.saved_from;
+      for (std::size_t q = f.trail; q < trail_.size(); ++q) used_[sz(trail_[q])] = 0;
+      trail_.resize(f.trail);
+      st.pop_back();
+      continue;
+    }
+    if (f.bound <= best_value) {
+      f.stage = 2;
+      continue;
+    }
+    if (limit_hit()) {
+      complete = false;
+      break;
+    }
+    ++nodes;
+    const std::int64_t bound = f.bound;
+    if (f.stage == 0) {
+      f.stage = 1;
+      used_[sz(i)] = 1;
+      bin_[sz(i)] = f.bin;
+      res_[sz(f.bin)] -= c_.w[sz(i)];
+      value_ += c_.p[sz(i)];
+    } else {
+      f.stage = 2;
+      from_[sz(i)] = f.next_from;
+    }
+    open(bound);  // may reallocate st: f is not used after this
+  }
+  upper_bound = best_value;
+  if (!complete) {
+    // open subtrees: the second child of every frame still in its first child, and the node
+    // being worked on (the deepest frame)
+    for (std::size_t d = 0; d < st.size(); ++d) {
+      if (st[d].stage <= 1 || d + 1 == st.size()) upper_bound = std::max(upper_bound, st[d].bound);
+    }
     upper_bound = std::min(upper_bound, std::max(root_bound, best_value));
   }
 }

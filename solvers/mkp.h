@@ -71,9 +71,12 @@ namespace dta::solvers {
 // the search of solve_mkp
 enum class MkpSearch {
   // bin completion for at most 64 items and 2 to 64 knapsacks with few items per knapsack
-  // (n <= 8 m, or every knapsack but the largest fits at most 5 million subsets), else items
+  // (n <= 8 m, or every knapsack but the largest fits at most 5 million subsets), else knapsacks
   Auto,
-  Items,          // branch on items: item k into a knapsack, or left out
+  Items,          // branch on items: item k into any knapsack, or left out
+  // knapsack by knapsack (Pisinger's mulknap): the most efficient item of the best filling of
+  // the first open knapsack goes into it, or is kept out of it; the default beyond bin completion
+  Knapsacks,
   BinCompletion,  // fill one knapsack at a time with a maximal undominated subset (<= 64 items,
                   // <= 64 knapsacks; falls back to items beyond)
 };

@@ -115,8 +115,8 @@ void check_instance(const MkpInstance& in, std::int64_t opt, const std::string& 
   EXPECT_EQ(h.value, mkp_value(in, h.assignment));
   EXPECT_EQ(surrogate, h.upper_bound);
 
-  // both searches, and every pruning rule switched off alone, give the same optimum
-  for (MkpSearch search : {MkpSearch::Items, MkpSearch::BinCompletion}) {
+  // the three searches, and every pruning rule switched off alone, give the same optimum
+  for (MkpSearch search : {MkpSearch::Items, MkpSearch::BinCompletion, MkpSearch::Knapsacks}) {
     for (int variant = 0; variant < 5; ++variant) {
       MkpOptions o;
       o.search = search;
@@ -136,10 +136,10 @@ void check_instance(const MkpInstance& in, std::int64_t opt, const std::string& 
   }
 
   // node limits: a feasible solution and a valid bound
-  for (std::int64_t limit : {1, 2, 5}) {
+  for (std::int64_t limit : {1, 2, 3, 5}) {
     MkpOptions o;
     o.node_limit = limit;
-    o.search = limit == 2 ? MkpSearch::Items : MkpSearch::Auto;
+    o.search = limit == 2 ? MkpSearch::Items : limit == 3 ? MkpSearch::Knapsacks : MkpSearch::Auto;
     const MkpResult v = solve_mkp(in, o);
     ASSERT_TRUE(mkp_is_feasible(in, v.assignment));
     EXPECT_EQ(v.value, mkp_value(in, v.assignment));
@@ -275,13 +275,48 @@ TEST(Mkp, DpAgainstBranchAndBound) {
     const MkpResult dp = solve_mkp_dp(in);
     ASSERT_TRUE(mkp_is_feasible(in, dp.assignment));
     EXPECT_EQ(dp.value, mkp_value(in, dp.assignment));
-    for (MkpSearch search : {MkpSearch::Items, MkpSearch::BinCompletion}) {
+    for (MkpSearch search : {MkpSearch::Items, MkpSearch::BinCompletion, MkpSearch::Knapsacks}) {
       MkpOptions o;
       o.search = search;
       const MkpResult bb = solve_mkp(in, o);
       ASSERT_TRUE(mkp_is_feasible(in, bb.assignment));
       EXPECT_EQ(dp.value, bb.value) << "instance " << t << " search " << static_cast<int>(search);
       EXPECT_EQ(SolveStatus::Optimal, bb.status);
+    }
+  }
+}
+
+// many items per knapsack (where auto picks the knapsack-by-knapsack search) on the standard
+// classes: the subset DP on 13 and 14 items against it, with and without symmetry and lagrangian
+TEST(Mkp, KnapsackSearchAgainstDp) {
+  const InstanceClass classes[] = {InstanceClass::Uncorrelated, InstanceClass::WeaklyCorrelated,
+                                   InstanceClass::StronglyCorrelated,
+                                   InstanceClass::InverseStronglyCorrelated,
+                                   InstanceClass::SubsetSum};
+  for (InstanceClass cls : classes) {
+    for (CapacityKind cap : {CapacityKind::Similar, CapacityKind::Dissimilar}) {
+      for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+        GeneratorOptions g;
+        g.instance_class = cls;
+        g.capacities = cap;
+        g.n = 13 + static_cast<int>(seed % 2);
+        g.m = 1 + static_cast<int>(seed % 2);  // n > 8 m: auto takes the knapsack search
+        g.range = seed % 3 == 0 ? 30 : 300;
+        g.allow_probability = seed % 4 == 0 ? 0.6 : 1.0;
+        g.seed = seed;
+        const MkpInstance in = generate_mkp(g);
+        const std::int64_t opt = solve_mkp_dp(in).value;
+        for (int variant = 0; variant < 3; ++variant) {
+          MkpOptions o;
+          o.symmetry = variant != 1;
+          if (variant == 2) o.lagrangian_root_iterations = o.lagrangian_node_iterations = 0;
+          const MkpResult r = solve_mkp(in, o);
+          ASSERT_TRUE(mkp_is_feasible(in, r.assignment));
+          EXPECT_EQ(opt, r.value) << to_string(cls) << " " << to_string(cap) << " seed " << seed
+                                  << " variant " << variant;
+          EXPECT_EQ(SolveStatus::Optimal, r.status);
+        }
+      }
     }
   }
 }
@@ -297,10 +332,12 @@ TEST(Mkp, LimitsGiveFeasibleSolutionAndValidBound) {
   const MkpInstance in = generate_mkp(g);
   const MkpResult exact = solve_mkp(in);
   ASSERT_EQ(SolveStatus::Optimal, exact.status);
-  for (std::int64_t limit : {1, 10, 100, 1000, 1001}) {
+  for (std::int64_t limit : {1, 10, 100, 1000, 1001, 7, 70}) {
     MkpOptions o;
     o.node_limit = limit;
-    o.search = limit % 2 == 1 ? MkpSearch::Items : MkpSearch::BinCompletion;
+    o.search = limit % 7 == 0   ? MkpSearch::Knapsacks
+               : limit % 2 == 1 ? MkpSearch::Items
+                                : MkpSearch::BinCompletion;
     const MkpResult r = solve_mkp(in, o);
     ASSERT_TRUE(mkp_is_feasible(in, r.assignment));
     EXPECT_LE(r.value, exact.value);
