@@ -24,11 +24,16 @@ using gnuplot::number;
 
 // ---- the inputs' files ----
 
+bool starts_with(std::string_view s, std::string_view prefix) { return s.substr(0, prefix.size()) == prefix; }
+
 constexpr std::string_view kGapHeader = "scenario,family,tasks,robots,index,central,profit,total,";
+// growth.csv: this header, or it after a leading "solver," column (mkp or gap)
 constexpr std::string_view kGrowthHeader = "class,capacities,n,m,seed,status,value,upper_bound,nodes,seconds";
+bool is_growth_header(std::string_view line) {
+  return line == kGrowthHeader || (starts_with(line, "solver,") && line.substr(7) == kGrowthHeader);
+}
 constexpr std::string_view kTuneHeader = "eval,phase,label,";
 
-bool starts_with(std::string_view s, std::string_view prefix) { return s.substr(0, prefix.size()) == prefix; }
 
 std::vector<std::string> split(const std::string& line) {
   std::vector<std::string> out;
@@ -172,7 +177,7 @@ PlotInput detect_plot_input(const std::string& path) {
   if (p.filename() == "result.json") return PlotInput::tune;
   const std::string head = first_line(path);
   if (starts_with(head, kGapHeader)) return PlotInput::gap;
-  if (head == kGrowthHeader) return PlotInput::growth;
+  if (is_growth_header(head)) return PlotInput::growth;
   if (starts_with(head, kTuneHeader)) return PlotInput::tune;
   throw Error(path + ": the header '" + head.substr(0, 60) +
               "' is none of gap.csv (scenario,family,...), growth.csv (class,capacities,...), evaluations.csv "
@@ -291,7 +296,9 @@ Figure gap_figure(const GapChartData& data) {
   for (std::size_t a = 0; a < data.allocators.size(); ++a) {
     const std::size_t col = 2 + 5 * a;
     if (a > 0) c << ", \\\n     ";
-    c << (a == 0 ? gnuplot::quoted(f.stem + ".dat") : std::string("\"\"")) << " using " << col << ':' << col + 1 << ':' << col + 2
+    // the interval drawn within [0, 100] % (a gap cannot leave it; the data file keeps the t interval)
+    c << (a == 0 ? gnuplot::quoted(f.stem + ".dat") : std::string("\"\"")) << " using " << col << ":(column(" << col + 1
+      << ") < 0 ? 0 : column(" << col + 1 << ")):(column(" << col + 2 << ") > 100 ? 100 : column(" << col + 2 << "))"
       << (a == 0 ? ":xtic(1)" : "") << " lc " << a + 1 << " title " << gnuplot::quoted(data.allocators[a]);
   }
   c << "\n";
@@ -303,10 +310,11 @@ Figure gap_figure(const GapChartData& data) {
 
 std::vector<GrowthSeries> growth_chart_data(const std::string& csv_text, const std::string& where) {
   const std::vector<std::string> lines = lines_of(csv_text);
-  if (lines.empty() || lines[0] != kGrowthHeader) {
-    throw Error(where + ":1: not a growth table (the header is '" + std::string(kGrowthHeader) + "')");
+  if (lines.empty() || !is_growth_header(lines[0])) {
+    throw Error(where + ":1: not a growth table (the header is '[solver,]" + std::string(kGrowthHeader) + "')");
   }
   const std::vector<std::string> header = split(lines[0]);
+  const bool has_solver = header.front() == "solver";
   const std::size_t cc = column_of(header, "class", where), nc = column_of(header, "n", where),
                     mc = column_of(header, "m", where), sc = column_of(header, "status", where),
                     nodes_c = column_of(header, "nodes", where), secs_c = column_of(header, "seconds", where);
@@ -324,10 +332,11 @@ std::vector<GrowthSeries> growth_chart_data(const std::string& csv_text, const s
       throw Error(at + ": " + std::to_string(f.size()) + " fields, the header has " + std::to_string(header.size()));
     }
     const int m = static_cast<int>(number_at(f, mc, at));
+    const std::string solver = has_solver ? f[0] : std::string();
     std::size_t s = 0;
-    while (s < series.size() && !(series[s].instance_class == f[cc] && series[s].m == m)) ++s;
+    while (s < series.size() && !(series[s].solver == solver && series[s].instance_class == f[cc] && series[s].m == m)) ++s;
     if (s == series.size()) {
-      series.push_back({f[cc], m, {}});
+      series.push_back({solver, f[cc], m, {}});
       cells.emplace_back();
     }
     Cell& cell = cells[s][number_at(f, nc, at)];
@@ -356,18 +365,22 @@ std::vector<GrowthSeries> growth_chart_data(const std::string& csv_text, const s
 
 std::vector<Figure> growth_figures(const std::vector<GrowthSeries>& series) {
   std::vector<Figure> figures;
-  bool several_m = false;
-  for (const GrowthSeries& s : series) several_m = several_m || s.m != series.front().m;
+  bool several_m = false, several_solvers = false;
+  for (const GrowthSeries& s : series) {
+    several_m = several_m || s.m != series.front().m;
+    several_solvers = several_solvers || s.solver != series.front().solver;
+  }
   for (const bool seconds : {true, false}) {
     Figure f;
     f.stem = seconds ? "growth_seconds" : "growth_nodes";
     std::ostringstream o;
-    o << "# exact MKP solver (dta hardness growth): " << (seconds ? "wall time (seconds)" : "branch-and-bound nodes")
+    o << "# exact solver (dta hardness growth): " << (seconds ? "wall time (seconds)" : "branch-and-bound nodes")
       << " against n, one block per (class, m)\n";
     o << "# columns: n median min max instances proven_optimal\n";
     for (std::size_t s = 0; s < series.size(); ++s) {
       if (s > 0) o << "\n\n";
-      o << "# series " << s << ": " << series[s].instance_class << " m=" << series[s].m << "\n";
+      o << "# series " << s << ": " << (series[s].solver.empty() ? "" : series[s].solver + " ") << series[s].instance_class
+        << " m=" << series[s].m << "\n";
       for (const GrowthPoint& p : series[s].points) {
         if (seconds) {
           o << number(p.n) << ' ' << number(p.seconds_median) << ' ' << number(p.seconds_min) << ' ' << number(p.seconds_max);
@@ -379,7 +392,10 @@ std::vector<Figure> growth_figures(const std::vector<GrowthSeries>& series) {
     }
     f.data = o.str();
     std::ostringstream c;
-    c << "set title " << gnuplot::quoted(std::string("Exact MKP solver: ") + (seconds ? "time" : "branch-and-bound nodes") +
+    const std::string solver_name = several_solvers                   ? std::string("Exact solvers")
+                                    : series.front().solver == "gap" ? std::string("Exact GAP solver")
+                                                                     : std::string("Exact MKP solver");
+    c << "set title " << gnuplot::quoted(solver_name + ": " + (seconds ? "time" : "branch-and-bound nodes") +
                                 " against the number of items\nmedian over the instances, bars: min to max")
       << "\n";
     c << "set xlabel \"n (items)\"\n";
@@ -389,8 +405,8 @@ std::vector<Figure> growth_figures(const std::vector<GrowthSeries>& series) {
     c << "plot ";
     for (std::size_t s = 0; s < series.size(); ++s) {
       if (s > 0) c << ", \\\n     ";
-      const std::string title = several_m ? series[s].instance_class + " (m = " + std::to_string(series[s].m) + ")"
-                                          : series[s].instance_class;
+      std::string title = (several_solvers ? series[s].solver + " " : std::string()) + series[s].instance_class;
+      if (several_m) title += " (m = " + std::to_string(series[s].m) + ")";
       c << gnuplot::quoted(f.stem + ".dat") << " index " << s << " using 1:2:3:4 with yerrorlines lc " << s + 1 << " pt "
         << (s % 12 + 1) << " title " << gnuplot::quoted(title);
     }

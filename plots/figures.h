@@ -2,7 +2,8 @@
 //   gap     `dta gap` / `dta hardness online` (gap.csv, online.csv): mean optimality gap per
 //           allocator and family, bars with their 95% Student t interval;
 //   growth  `dta hardness growth` (growth.csv): solver time and branch-and-bound nodes
-//           against n on log scales, one series per instance class (and knapsack count m);
+//           against n on log scales, one series per instance class (and solver, knapsack
+//           count m when the file has several);
 //   tune    `dta tune` (result.json, evaluations*.csv): the objective of every evaluation
 //           in log order, the best so far, and the test-pool result of the picked setting.
 //
@@ -68,11 +69,12 @@ struct GrowthPoint {
   double nodes_median = 0.0, nodes_min = 0.0, nodes_max = 0.0;
 };
 struct GrowthSeries {
+  std::string solver;          // mkp or gap (empty in a file without the solver column)
   std::string instance_class;  // unc, wcor, ...
   int m = 0;                   // knapsacks
   std::vector<GrowthPoint> points;  // by n
 };
-// Reads growth.csv; series in order of first appearance of (class, m)
+// Reads growth.csv; series in order of first appearance of (solver, class, m)
 std::vector<GrowthSeries> growth_chart_data(const std::string& csv_text, const std::string& where);
 // "growth_seconds" and "growth_nodes": median with min..max bars, log-log
 std::vector<Figure> growth_figures(const std::vector<GrowthSeries>& series);

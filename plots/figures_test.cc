@@ -23,8 +23,17 @@ namespace {
 namespace fs = std::filesystem;
 using testing::png_size;
 
+fs::path test_root() { return fs::temp_directory_path() / ("dta_figures_test_" + std::to_string(::getpid())); }
+
+// the charts and inputs of the tests are removed when they end
+class RemoveTestFolders : public ::testing::Environment {
+ public:
+  void TearDown() override { fs::remove_all(test_root()); }
+};
+[[maybe_unused]] ::testing::Environment* const kRemove = ::testing::AddGlobalTestEnvironment(new RemoveTestFolders);
+
 std::string fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("dta_figures_test_" + std::to_string(::getpid())) / name;
+  const fs::path d = test_root() / name;
   fs::remove_all(d);
   fs::create_directories(d);
   return d.string();
@@ -199,6 +208,31 @@ TEST(GrowthChart, MedianMinMaxPerClassAndN) {
                                  "g.csv"),
                Error);
   EXPECT_THROW(growth_chart_data("n,seconds\n1,2\n", "g.csv"), Error);
+}
+
+TEST(GrowthChart, ASolverColumnSplitsTheSeries) {
+  // the same rows once for each solver: the series and their titles name it
+  std::string csv = "solver," + std::string(kGrowthCsv).substr(0, std::string(kGrowthCsv).find('\n') + 1);
+  std::istringstream rows(std::string(kGrowthCsv).substr(std::string(kGrowthCsv).find('\n') + 1));
+  std::string text;
+  for (std::string line; std::getline(rows, line);) text += line + "\n";
+  for (const char* solver : {"mkp", "gap"}) {
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) csv += std::string(solver) + "," + line + "\n";
+  }
+  const std::vector<GrowthSeries> s = growth_chart_data(csv, "growth.csv");
+  ASSERT_EQ(4u, s.size());
+  EXPECT_EQ("mkp", s[0].solver);
+  EXPECT_EQ("gap", s[2].solver);
+  EXPECT_EQ("unc", s[2].instance_class);
+  EXPECT_DOUBLE_EQ(0.004, s[2].points[0].seconds_median);
+  const std::vector<Figure> f = growth_figures(s);
+  ASSERT_EQ(2u, f.size());
+  EXPECT_NE(std::string::npos, f[0].commands.find("title \"gap unc\""));
+  EXPECT_NE(std::string::npos, f[0].commands.find("Exact solvers"));
+  const std::string dir = fresh_dir("growth_solver");
+  write(dir + "/growth.csv", csv);
+  EXPECT_EQ(PlotInput::growth, detect_plot_input(dir + "/growth.csv"));
 }
 
 TEST(GrowthChart, TimeAndNodesChartsOnLogScales) {
