@@ -80,7 +80,9 @@ struct ModelFlags {
   double endurance = 1500.0;
   int max_cycles = 10000;
   double resolution = 0.01;
-  std::int64_t node_limit = 2'000'000;
+  std::int64_t node_limit = 500'000;
+  std::int64_t mkp_node_limit = 200;
+  double time_limit = 0.0;
   int route_tasks = 14;
   int route_robots = 3;
 };
@@ -90,8 +92,18 @@ void add_model_flags(CLI::App* cmd, ModelFlags& f) {
   cmd->add_option("--endurance", f.endurance, "E: every robot's travel budget (distance units)")->default_val(1500.0);
   cmd->add_option("--max-cycles", f.max_cycles, "horizon of the runs and of the route oracle (cycles)")->default_val(10000);
   cmd->add_option("--resolution", f.resolution, "distance units per integer weight unit of the models")->default_val(0.01);
-  cmd->add_option("--node-limit", f.node_limit, "branch-and-bound node limit of the exact solvers (0: none)")
-      ->default_val(2'000'000);
+  cmd->add_option("--node-limit", f.node_limit,
+                  "exact oracle: node limit of the generalised-assignment branch and bound, per scenario (0: none)")
+      ->default_val(500'000)
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--mkp-node-limit", f.mkp_node_limit,
+                  "node limit of the MKP solver (exact oracle with one start point, bound model), per scenario (0: none)")
+      ->default_val(200)
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--time-limit", f.time_limit,
+                  "wall-time limit of each exact solve, seconds (0: none; results then depend on the machine)")
+      ->default_val(0.0)
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--route-max-tasks", f.route_tasks, "route oracle: the most tasks it takes (<= 16)")->default_val(14);
   cmd->add_option("--route-max-robots", f.route_robots, "route oracle: the most robots it takes (<= 8)")->default_val(3);
 }
@@ -102,6 +114,9 @@ OracleOptions oracle_options(const ModelFlags& f) {
   o.model.endurance = f.endurance;
   o.model.resolution = f.resolution;
   o.exact.node_limit = f.node_limit;
+  o.exact.time_limit_seconds = f.time_limit;
+  o.exact.mkp.node_limit = f.mkp_node_limit;
+  o.exact.mkp.time_limit_seconds = f.time_limit;
   o.route.max_tasks = f.route_tasks;
   o.route.max_robots = f.route_robots;
   o.max_cycles = f.max_cycles;
@@ -235,7 +250,8 @@ GapStudy run_gap_study(const GapArgs& a, const GlobalOptions& global) {
   const UtilityFunction utility(UtilityParams{}, data);
   BoundOptions bo;
   bo.oracle = oracle_options(a.model);
-  bo.mkp.node_limit = a.model.node_limit;
+  bo.mkp.node_limit = a.model.mkp_node_limit;
+  bo.mkp.time_limit_seconds = a.model.time_limit;
   bo.lp = !a.no_lp;
   SimOptions sim;
   sim.endurance = a.model.endurance;
@@ -271,6 +287,7 @@ GapStudy run_gap_study(const GapArgs& a, const GlobalOptions& global) {
       RunResult r;
       if (c.kind == AllocatorKind::Knapsack) {
         const OracleResult plan = make_oracle_plan(*c.oracle, s, utility, bo.oracle);
+        if (*c.oracle == OracleKind::Exact) row.exact_proven = plan.status == solvers::SolveStatus::Optimal;
         r = run_with_plan(s, data, plan.plan, sim, run_seed);
       } else {
         r = run(s, data, c.kind, sim, run_seed);
@@ -404,63 +421,124 @@ void run_reduce(const ReduceArgs& a, const GlobalOptions& global) {
 
 struct GrowthArgs {
   std::string classes = "unc,wcor,scor,iscor,ss";
-  std::string n = "10,20,40";
-  std::string m = "2,5";
+  std::string n = "20,40,80,160";
+  std::string m = "2,5,10";
   int count = 5;
   std::uint64_t seed = 1;
   std::int64_t range = 1000;
   std::int64_t node_limit = 1'000'000;
+  double time_limit = 2.0;
   std::string capacities = "sim";
+  std::string solvers = "mkp";
   std::string out;
 };
 
+// the solvers `dta hardness growth` measures
+enum class GrowthSolver {
+  Mkp,  // mkp: solvers::solve_mkp (bound and bound, bin completion)
+  Gap,  // gap: solvers::solve_gap's own search on the same instance (no hand-off to solve_mkp)
+};
+
+GrowthSolver parse_growth_solver(const std::string& name) {
+  if (name == "mkp") return GrowthSolver::Mkp;
+  if (name == "gap") return GrowthSolver::Gap;
+  throw Error("growth: unknown solver '" + name + "' (expected mkp or gap)");
+}
+
+// one solve of the growth study: how it ended and what it cost
+struct GrowthSolve {
+  solvers::SolveStatus status = solvers::SolveStatus::Optimal;
+  std::int64_t value = 0;
+  std::int64_t upper_bound = 0;
+  std::int64_t nodes = 0;
+  double seconds = 0.0;
+};
+
+GrowthSolve growth_solve(GrowthSolver solver, const solvers::MkpInstance& mkp, const GrowthArgs& a) {
+  if (solver == GrowthSolver::Mkp) {
+    solvers::MkpOptions o;
+    o.node_limit = a.node_limit;
+    o.time_limit_seconds = a.time_limit;
+    const solvers::MkpResult r = solvers::solve_mkp(mkp, o);
+    return {r.status, r.value, r.upper_bound, r.nodes, r.seconds};
+  }
+  solvers::GapInstance g;
+  g.profits = mkp.profits;
+  g.capacities = mkp.capacities;
+  for (int i = 0; i < mkp.items(); ++i) {
+    for (int j = 0; j < mkp.knapsacks(); ++j) {
+      g.weights.push_back(mkp.weights[static_cast<std::size_t>(i)]);
+      if (!mkp.allowed.empty()) g.allowed.push_back(mkp.may_assign(i, j));
+    }
+  }
+  solvers::GapOptions o;
+  o.node_limit = a.node_limit;
+  o.time_limit_seconds = a.time_limit;
+  o.use_mkp = false;
+  const solvers::GapResult r = solvers::solve_gap(g, o);
+  return {r.status, r.value, r.upper_bound, r.nodes, r.seconds};
+}
+
 void run_growth(const GrowthArgs& a) {
+  if (a.node_limit < 0) throw Error("growth: --node-limit must be >= 0");
+  if (!(a.time_limit >= 0.0)) throw Error("growth: --time-limit must be >= 0");
   std::ostringstream csv;
-  csv << "class,capacities,n,m,seed,status,value,upper_bound,nodes,seconds\n";
-  std::cout << "| class | n | m | instances | proven | mean nodes | median seconds | max seconds |\n"
-               "|---|---:|---:|---:|---:|---:|---:|---:|\n";
+  csv << "solver,class,capacities,n,m,seed,status,value,upper_bound,nodes,seconds\n";
+  std::cout << "| solver | class | n | m | instances | proven | limit hit | mean nodes | median seconds | max seconds | "
+               "mean gap to bound |\n"
+               "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   const auto cap = solvers::parse_capacity_kind(a.capacities);
   if (!cap) throw Error("unknown capacities '" + a.capacities + "' (expected " + solvers::capacity_kind_names() + ")");
-  for (const std::string& cn : name_list(a.classes)) {
-    const solvers::InstanceClass c = parse_class(cn);
-    for (int n : parse_counts(a.n, "--n")) {
-      for (int m : parse_counts(a.m, "--m")) {
-        std::vector<double> secs;
-        double nodes = 0.0;
-        int proven = 0;
-        for (int k = 0; k < a.count; ++k) {
-          solvers::GeneratorOptions g;
-          g.instance_class = c;
-          g.capacities = *cap;
-          g.n = n;
-          g.m = m;
-          g.range = a.range;
-          g.seed = derive_seed(a.seed, {static_cast<std::uint64_t>(c), static_cast<std::uint64_t>(n),
-                                        static_cast<std::uint64_t>(m), static_cast<std::uint64_t>(k)});
-          solvers::MkpInstance mkp;
-          try {
-            mkp = solvers::generate_mkp(g);
-          } catch (const Error&) {
-            break;  // no instance of this shape exists for the generator (too few items per knapsack)
+  std::vector<GrowthSolver> solver_list;
+  for (const std::string& sn : name_list(a.solvers)) solver_list.push_back(parse_growth_solver(sn));
+  if (solver_list.empty()) throw Error("growth: --solver is empty");
+  for (GrowthSolver solver : solver_list) {
+    const char* sname = solver == GrowthSolver::Mkp ? "mkp" : "gap";
+    for (const std::string& cn : name_list(a.classes)) {
+      const solvers::InstanceClass c = parse_class(cn);
+      for (int n : parse_counts(a.n, "--n")) {
+        for (int m : parse_counts(a.m, "--m")) {
+          std::vector<double> secs;
+          double nodes = 0.0, gap = 0.0;
+          int proven = 0;
+          for (int k = 0; k < a.count; ++k) {
+            solvers::GeneratorOptions g;
+            g.instance_class = c;
+            g.capacities = *cap;
+            g.n = n;
+            g.m = m;
+            g.range = a.range;
+            g.seed = derive_seed(a.seed, {static_cast<std::uint64_t>(c), static_cast<std::uint64_t>(n),
+                                          static_cast<std::uint64_t>(m), static_cast<std::uint64_t>(k)});
+            solvers::MkpInstance mkp;
+            try {
+              mkp = solvers::generate_mkp(g);
+            } catch (const Error&) {
+              break;  // no instance of this shape exists for the generator (too few items per knapsack)
+            }
+            const GrowthSolve r = growth_solve(solver, mkp, a);
+            secs.push_back(r.seconds);
+            nodes += static_cast<double>(r.nodes);
+            proven += r.status == solvers::SolveStatus::Optimal ? 1 : 0;
+            gap += r.upper_bound > 0 ? static_cast<double>(r.upper_bound - r.value) / static_cast<double>(r.upper_bound) : 0.0;
+            csv << sname << ',' << cn << ',' << a.capacities << ',' << n << ',' << m << ',' << g.seed << ','
+                << std::string(solvers::to_string(r.status)) << ',' << r.value << ',' << r.upper_bound << ',' << r.nodes
+                << ',' << r.seconds << '\n';
           }
-          solvers::MkpOptions o;
-          o.node_limit = a.node_limit;
-          const solvers::MkpResult r = solvers::solve_mkp(mkp, o);
-          secs.push_back(r.seconds);
-          nodes += static_cast<double>(r.nodes);
-          proven += r.status == solvers::SolveStatus::Optimal ? 1 : 0;
-          csv << cn << ',' << a.capacities << ',' << n << ',' << m << ',' << g.seed << ',' << std::string(solvers::to_string(r.status)) << ','
-              << r.value << ',' << r.upper_bound << ',' << r.nodes << ',' << r.seconds << '\n';
+          if (secs.empty()) {
+            std::cout << "| " << sname << " | " << cn << " | " << n << " | " << m
+                      << " | 0 | - | - | - | - | - | - |  (the generator has no instance)\n";
+            continue;
+          }
+          std::sort(secs.begin(), secs.end());
+          const double count = static_cast<double>(secs.size());
+          char line[200];
+          std::snprintf(line, sizeof line, " %d | %d | %.0f | %.4f | %.4f | %.2f%% |", proven,
+                        static_cast<int>(secs.size()) - proven, nodes / count, secs[secs.size() / 2], secs.back(),
+                        100.0 * gap / count);
+          std::cout << "| " << sname << " | " << cn << " | " << n << " | " << m << " | " << secs.size() << " |" << line
+                    << std::endl;
         }
-        if (secs.empty()) {
-          std::cout << "| " << cn << " | " << n << " | " << m << " | 0 | - | - | - | - |  (the generator has no instance)\n";
-          continue;
-        }
-        std::sort(secs.begin(), secs.end());
-        char line[160];
-        std::snprintf(line, sizeof line, " %d | %.0f | %.4f | %.4f |", proven, nodes / static_cast<double>(secs.size()),
-                      secs.empty() ? 0.0 : secs[secs.size() / 2], secs.empty() ? 0.0 : secs.back());
-        std::cout << "| " << cn << " | " << n << " | " << m << " | " << secs.size() << " |" << line << "\n";
       }
     }
   }
@@ -531,15 +609,18 @@ void add_oracle_commands(CLI::App& root, const GlobalOptions& global) {
     red->callback([r, &global] { run_reduce(*r, global); });
 
     auto g = std::make_shared<GrowthArgs>();
-    CLI::App* gr = hard->add_subcommand("growth", "runtime and nodes of the exact MKP solver against n, m and the class");
+    CLI::App* gr = hard->add_subcommand("growth", "runtime and nodes of the exact solvers against n, m and the class");
     gr->add_option("--class", g->classes, "instance classes, comma separated")->default_val("unc,wcor,scor,iscor,ss");
-    gr->add_option("--n", g->n, "item counts")->default_val("10,20,40");
-    gr->add_option("--m", g->m, "knapsack counts")->default_val("2,5");
+    gr->add_option("--n", g->n, "item counts")->default_val("20,40,80,160");
+    gr->add_option("--m", g->m, "knapsack counts")->default_val("2,5,10");
     gr->add_option("--count", g->count, "instances per cell")->default_val(5)->check(CLI::Range(1, 999999));
     gr->add_option("--seed", g->seed, "base seed")->default_val(1);
     gr->add_option("--range", g->range, "R of the generator")->default_val(1000);
     gr->add_option("--capacities", g->capacities, "sim or dis")->default_val("sim");
     gr->add_option("--node-limit", g->node_limit, "node limit per solve (0: none)")->default_val(1'000'000);
+    gr->add_option("--time-limit", g->time_limit, "wall-time limit per solve, seconds (0: none)")->default_val(2.0);
+    gr->add_option("--solver", g->solvers, "solvers, comma separated: mkp (solve_mkp), gap (solve_gap's own search)")
+        ->default_val("mkp");
     gr->add_option("--out", g->out, "write growth.csv here");
     gr->callback([g] { run_growth(*g); });
 

@@ -36,7 +36,7 @@ namespace dta {
 
 struct BoundOptions {
   OracleOptions oracle;             // profits, resolution, endurance, horizon, route limits
-  solvers::MkpOptions mkp = {.node_limit = 2'000'000};  // bound-model MKP: solver limits
+  solvers::MkpOptions mkp = {.node_limit = 2'000};  // bound-model MKP: solver limits (nodes, seconds)
   bool lp = true;                   // compute the Ipopt LP bound
   bool matching = true;             // compute the matching bound
   bool route = true;                // compute the route optimum when the scenario is small enough

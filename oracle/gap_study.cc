@@ -45,7 +45,14 @@ GapGroup group(const GapStudy& study, const std::string& label, int tasks, int r
   g.robots = robots;
   g.scenarios = rows.size();
   double b = 0.0;
-  for (const GapRow* r : rows) b += static_cast<double>(r->bounds.best());
+  for (const GapRow* r : rows) {
+    b += static_cast<double>(r->bounds.best());
+    if (r->bounds.mkp_proven || r->bounds.route) ++g.bounds_proven;
+    if (r->exact_proven) {
+      ++g.exact_runs;
+      if (*r->exact_proven) ++g.exact_proven;
+    }
+  }
   g.mean_bound = rows.empty() ? 0.0 : b / static_cast<double>(rows.size());
   for (std::size_t a = 0; a < study.allocators.size(); ++a) g.cells.push_back(cell(study, rows, a));
   return g;
@@ -60,6 +67,8 @@ nlohmann::json group_json(const GapStudy& study, const GapGroup& g) {
   if (g.robots > 0) j["robots"] = g.robots;
   j["scenarios"] = g.scenarios;
   j["mean_bound"] = g.mean_bound;
+  j["bounds_proven"] = g.bounds_proven;
+  if (g.exact_runs > 0) j["exact_proven"] = {{"proven", g.exact_proven}, {"runs", g.exact_runs}};
   for (std::size_t a = 0; a < g.cells.size(); ++a) {
     j["gap"][study.allocators[a]] = {{"mean", g.cells[a].mean}, {"sd", g.cells[a].sd}, {"count", g.cells[a].count}};
   }
@@ -108,7 +117,8 @@ std::vector<GapGroup> gaps_by_family(const GapStudy& study) {
 
 std::string gap_csv(const GapStudy& study) {
   std::ostringstream out;
-  out << "scenario,family,tasks,robots,index,central,profit,total,eligible,matching,mkp,mkp_proven,lp,route,bound,bound_name";
+  out << "scenario,family,tasks,robots,index,central,profit,total,eligible,matching,mkp,mkp_proven,lp,route,bound,bound_name,"
+         "exact_proven";
   for (const std::string& a : study.allocators) out << ',' << a;
   for (const std::string& a : study.allocators) out << ",gap_" << a;
   out << '\n';
@@ -117,7 +127,7 @@ std::string gap_csv(const GapStudy& study) {
     out << r.name << ',' << r.family << ',' << r.tasks << ',' << r.robots << ',' << r.index << ',' << (r.central ? 1 : 0)
         << ',' << to_string(study.profit) << ',' << r.total << ',' << b.eligible << ',' << opt(b.matching) << ','
         << b.mkp << ',' << (b.mkp_proven ? 1 : 0) << ',' << (b.lp ? fmt(*b.lp, 6) : "") << ',' << opt(b.route) << ','
-        << b.best() << ',' << b.best_name();
+        << b.best() << ',' << b.best_name() << ',' << (r.exact_proven ? (*r.exact_proven ? "1" : "0") : "");
     for (const auto& v : r.achieved) out << ',' << opt(v);
     for (const auto& v : r.achieved) out << ',' << (v ? fmt(gap_of(b.best(), *v), 6) : "");
     out << '\n';
@@ -145,6 +155,7 @@ std::string gap_json(const GapStudy& study) {
     if (b.matching) s["bounds"]["matching"] = *b.matching;
     if (b.lp) s["bounds"]["lp"] = *b.lp;
     if (b.route) s["bounds"]["route"] = *b.route;
+    if (r.exact_proven) s["exact_proven"] = *r.exact_proven;
     for (std::size_t a = 0; a < r.achieved.size() && a < study.allocators.size(); ++a) {
       if (!r.achieved[a]) continue;
       s["achieved"][study.allocators[a]] = *r.achieved[a];
@@ -162,15 +173,17 @@ std::string gap_json(const GapStudy& study) {
 std::string gap_table(const GapStudy& study, const std::vector<GapGroup>& groups, const std::string& key_header) {
   std::ostringstream out;
   const bool sets = !groups.empty() && groups.front().tasks > 0;
-  out << "| " << key_header << (sets ? " | tasks | robots" : "") << " | n | mean bound |";
+  out << "| " << key_header << (sets ? " | tasks | robots" : "") << " | n | bound proven | exact proven | mean bound |";
   for (const std::string& a : study.allocators) out << ' ' << a << " |";
-  out << "\n|---" << (sets ? "|---:|---:" : "") << "|---:|---:|";
+  out << "\n|---" << (sets ? "|---:|---:" : "") << "|---:|---:|---:|---:|";
   for (std::size_t a = 0; a < study.allocators.size(); ++a) out << "---:|";
   out << '\n';
   for (const GapGroup& g : groups) {
     out << "| " << g.family;
     if (sets) out << " | " << g.tasks << " | " << g.robots;
-    out << " | " << g.scenarios << " | " << fmt(g.mean_bound, 2) << " |";
+    out << " | " << g.scenarios << " | " << g.bounds_proven << " | "
+        << (g.exact_runs > 0 ? std::to_string(g.exact_proven) + "/" + std::to_string(g.exact_runs) : std::string("-"))
+        << " | " << fmt(g.mean_bound, 2) << " |";
     for (const GapCell& c : g.cells) {
       if (c.count == 0) {
         out << " - |";
@@ -188,7 +201,11 @@ std::string gap_table(const GapStudy& study, const std::vector<GapGroup>& groups
 std::string gap_markdown(const GapStudy& study) {
   std::ostringstream out;
   out << "Mean gap (bound - achieved) / bound, profit = " << to_string(study.profit)
-      << "; bound = the smallest valid bound per scenario (route optimum, bound-model MKP, matching, LP).\n\n";
+      << "; bound = the smallest valid bound per scenario (route optimum, bound-model MKP, matching, LP).\n"
+      << "bound proven: scenarios whose bound-model MKP was solved to optimality or whose route optimum was "
+         "computed (the others use the solver's open-node bound, valid but looser); exact proven: exact-oracle "
+         "plans proven optimal on the star model / scenarios it planned (the others stopped at the node limit "
+         "with their best plan).\n\n";
   out << "### Per family\n\n" << gap_table(study, gaps_by_family(study), "family") << '\n';
   out << "### Per set\n\n" << gap_table(study, gaps_by_set(study), "family");
   return out.str();

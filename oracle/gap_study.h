@@ -30,6 +30,8 @@ struct GapRow {
   bool central = false;      // every robot starts at the area's centre
   std::int64_t total = 0;    // profit of every task of the scenario
   BoundReport bounds;
+  // the exact oracle's plan was proven optimal on the star model (nullopt: ks-exact not run)
+  std::optional<bool> exact_proven;
   // per allocator column of GapStudy::allocators: the profit completed (nullopt: not run)
   std::vector<std::optional<std::int64_t>> achieved;
 };
@@ -56,6 +58,11 @@ struct GapGroup {
   int robots = 0;   // 0 in a per-family group
   std::size_t scenarios = 0;
   double mean_bound = 0.0;  // mean best bound
+  // scenarios whose bound is proven: the bound-model MKP solved to optimality, or the route
+  // optimum computed (else the bound is the solver's open-node bound: valid, looser)
+  std::size_t bounds_proven = 0;
+  std::size_t exact_runs = 0;    // scenarios where the exact oracle ran (ks-exact)
+  std::size_t exact_proven = 0;  // ... and its plan was proven optimal on the star model
   std::vector<GapCell> cells;  // per allocator
 };
 
@@ -70,7 +77,8 @@ std::vector<GapGroup> gaps_by(const GapStudy& study, const std::vector<std::stri
 std::string gap_csv(const GapStudy& study);
 // the rows, the per-set and per-family groups
 std::string gap_json(const GapStudy& study);
-// the tables per family and per set (mean gap in %, with the number of scenarios)
+// the tables per family and per set (mean gap in %, with the number of scenarios, of proven
+// bounds and of proven exact plans)
 std::string gap_markdown(const GapStudy& study);
 // a Markdown table of groups
 std::string gap_table(const GapStudy& study, const std::vector<GapGroup>& groups, const std::string& key_header);

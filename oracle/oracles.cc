@@ -82,7 +82,15 @@ OracleResult oracle_firstfit(const Scenario& scenario, const UtilityFunction& ut
 OracleResult oracle_exact(const Scenario& scenario, const UtilityFunction& utility, const OracleOptions& options) {
   options.validate();
   const solvers::GapInstance g = star_model(scenario, utility, options.model, Rounding::Plan);
-  const solvers::GapResult s = solvers::solve_gap(g, options.exact);
+  // the search starts from firstfit's plan when it fits the rounded model, so the exact plan
+  // is never worse than firstfit's, even when a limit stops the search
+  const OracleResult ff = oracle_firstfit(scenario, utility, options);
+  std::vector<int> start(sz(g.items()), -1);
+  for (std::size_t j = 0; j < ff.plan.robots.size(); ++j) {
+    for (TaskId t : ff.plan.robots[j]) start[static_cast<std::size_t>(t.value)] = static_cast<int>(j);
+  }
+  if (!solvers::gap_is_feasible(g, start)) start.clear();
+  const solvers::GapResult s = solvers::solve_gap(g, options.exact, start);
   OracleResult r;
   r.plan.robots.resize(scenario.robots().size());
   // each robot's tasks in file (id) order, the order KS takes them in

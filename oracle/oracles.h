@@ -2,9 +2,10 @@
 //
 // - firstfit: the study's greedy rounds over star weights (oracle/firstfit.h).
 // - exact: the star model (oracle/models.h) solved to optimality by solvers::solve_gap (the
-//   MKP solver when every robot starts at one point); status Optimal is the proof (the
-//   branch and bound closed every node); on a node limit the plan is the best found and
-//   upper_bound the solver's proven bound.
+//   MKP solver first when every robot starts at one point), started from firstfit's plan when
+//   it fits the rounded model; status Optimal is the proof (the branch and bound closed every
+//   node); on a node limit (OracleOptions::exact) the status is Feasible, the plan the best
+//   found (never worse than firstfit's) and upper_bound the solver's bound of the open nodes.
 // - route: the true offline optimum of small instances (solvers/route_dp.h): robot j enters
 //   at cycle e_j = ceil(enter time) at its entry point and moves v per cycle; with the cycle
 //   order of SPEC 6.1 a task appearing at cycle a can be completed at cycle a + 1 at the
@@ -55,8 +56,10 @@ struct RouteLimits {
 
 struct OracleOptions {
   ModelOptions model;            // profits, rounding resolution, endurance
-  // exact: solver limits (a node limit, not a time limit, keeps results deterministic)
-  solvers::GapOptions exact = {.node_limit = 2'000'000};
+  // exact: solver limits (node limits, not time limits, keep results deterministic); the MKP
+  // solver's nodes (central starts: uniform weights) cost ~1000 times the GAP search's (100
+  // tasks: ~2 ms against ~2 us)
+  solvers::GapOptions exact = {.node_limit = 500'000, .mkp = {.node_limit = 200}};
   RouteLimits route;             // route: the size limit
   int max_cycles = 10000;        // route: the horizon (cycles 0 .. max_cycles - 1), >= 1
   double default_speed = 1.0;    // route: speed of robots whose scenario gives none, > 0

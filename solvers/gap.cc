@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <optional>
 
 #include "model/error.h"
 
@@ -20,10 +21,142 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
+// the lagrangian relaxation of "each item at most once" with multipliers lambda_i >= 0:
+//   L(lambda) = sum_i lambda_i + sum_j max { sum_i (p_i - lambda_i) x_ij : sum_i w_ij x_ij <= r_j, 0 <= x <= 1 }
+// over the items still free that fit some allowed knapsack (the others are 0 in every solution);
+// each knapsack's LP is its Dantzig bound. L(lambda) >= the optimum for every lambda >= 0.
+class Lagrangian {
+ public:
+  explicit Lagrangian(const GapInstance& g) : g_(g), n_(g.items()), m_(g.knapsacks()) {
+    lambda_.assign(static_cast<std::size_t>(n_), 0.0);
+    order_.resize(static_cast<std::size_t>(m_));
+  }
+
+  const std::vector<double>& multipliers() const { return lambda_; }
+
+  // sorts each knapsack's items by reduced profit per weight for the current multipliers
+  void sort_items() {
+    for (int j = 0; j < m_; ++j) {
+      std::vector<int>& o = order_[static_cast<std::size_t>(j)];
+      o.clear();
+      for (int i = 0; i < n_; ++i) {
+        if (g_.may_assign(i, j) && reduced(i) > 0.0) o.push_back(i);
+      }
+      // weight 0 first (infinite ratio), then by (p - lambda) / w
+      std::stable_sort(o.begin(), o.end(), [&](int a, int b) {
+        const double wa = static_cast<double>(g_.weight(a, j)), wb = static_cast<double>(g_.weight(b, j));
+        return reduced(a) * wb > reduced(b) * wa;
+      });
+    }
+  }
+
+  // L(lambda) of the node whose free items are those with free[i], residual capacities r;
+  // with x non-null, x[i * m + j] receives the knapsacks' LP solutions
+  double value(const std::vector<char>& free, const std::vector<std::int64_t>& r, std::vector<double>* x) const {
+    double total = 0.0;
+    for (int i = 0; i < n_; ++i) {
+      if (free[static_cast<std::size_t>(i)] && fits_somewhere(i, r)) total += lambda_[static_cast<std::size_t>(i)];
+    }
+    if (x) x->assign(static_cast<std::size_t>(n_) * static_cast<std::size_t>(m_), 0.0);
+    for (int j = 0; j < m_; ++j) {
+      const std::int64_t rj = r[static_cast<std::size_t>(j)];
+      std::int64_t cap = rj;
+      for (int i : order_[static_cast<std::size_t>(j)]) {
+        const std::int64_t w = g_.weight(i, j);
+        if (!free[static_cast<std::size_t>(i)] || w > rj) continue;
+        const double q = reduced(i);
+        if (w <= cap) {
+          cap -= w;
+          total += q;
+          if (x) (*x)[static_cast<std::size_t>(i) * static_cast<std::size_t>(m_) + static_cast<std::size_t>(j)] = 1.0;
+        } else {
+          const double f = static_cast<double>(cap) / static_cast<double>(w);
+          total += q * f;
+          if (x) (*x)[static_cast<std::size_t>(i) * static_cast<std::size_t>(m_) + static_cast<std::size_t>(j)] = f;
+          break;
+        }
+      }
+    }
+    return total;
+  }
+
+  // projected subgradient with Polyak steps towards `target` (the incumbent); keeps the best
+  // multipliers found. Calls improve(x) with each LP solution so the caller can repair it into
+  // an incumbent. Returns the best L found.
+  template <typename Improve>
+  double optimise(const std::vector<char>& free, const std::vector<std::int64_t>& r, int iterations,
+                  std::int64_t& target, Improve improve) {
+    sort_items();
+    std::vector<double> x;
+    double best = value(free, r, &x);
+    std::vector<double> best_lambda = lambda_;
+    double theta = 2.0;
+    int stall = 0;
+    for (int it = 0; it < iterations; ++it) {
+      improve(x);
+      if (std::floor(best + 1e-6) <= static_cast<double>(target)) break;
+      // g_i = 1 - sum_j x_ij over the items that count
+      std::vector<double> grad(static_cast<std::size_t>(n_), 0.0);
+      double norm = 0.0;
+      for (int i = 0; i < n_; ++i) {
+        if (!free[static_cast<std::size_t>(i)] || !fits_somewhere(i, r)) continue;
+        double s = 1.0;
+        for (int j = 0; j < m_; ++j) s -= x[static_cast<std::size_t>(i) * static_cast<std::size_t>(m_) + static_cast<std::size_t>(j)];
+        // projection: a zero multiplier with a positive gradient stays at zero
+        if (lambda_[static_cast<std::size_t>(i)] <= 0.0 && s > 0.0) s = 0.0;
+        grad[static_cast<std::size_t>(i)] = s;
+        norm += s * s;
+      }
+      if (norm <= 1e-12) break;  // the LP solutions place every item at most once: L is the LP optimum
+      const double current = value(free, r, nullptr);
+      const double step = theta * std::max(current - static_cast<double>(target), 1e-3) / norm;
+      for (int i = 0; i < n_; ++i) {
+        double& l = lambda_[static_cast<std::size_t>(i)];
+        l = std::max(0.0, l - step * grad[static_cast<std::size_t>(i)]);
+      }
+      sort_items();
+      const double v = value(free, r, &x);
+      if (v < best - 1e-9) {
+        best = v;
+        best_lambda = lambda_;
+        stall = 0;
+      } else if (++stall >= 10) {
+        theta *= 0.5;
+        stall = 0;
+        if (theta < 1e-4) break;
+      }
+    }
+    lambda_ = best_lambda;
+    sort_items();
+    return best;
+  }
+
+ private:
+  double reduced(int i) const {
+    return static_cast<double>(g_.profits[static_cast<std::size_t>(i)]) - lambda_[static_cast<std::size_t>(i)];
+  }
+  bool fits_somewhere(int i, const std::vector<std::int64_t>& r) const {
+    if (g_.profits[static_cast<std::size_t>(i)] == 0) return false;
+    for (int j = 0; j < m_; ++j) {
+      if (g_.may_assign(i, j) && g_.weight(i, j) <= r[static_cast<std::size_t>(j)]) return true;
+    }
+    return false;
+  }
+
+  const GapInstance& g_;
+  int n_;
+  int m_;
+  std::vector<double> lambda_;
+  std::vector<std::vector<int>> order_;  // per knapsack: items by reduced profit per weight
+};
+
+// a real-valued bound on integer profits, rounded down with a margin for rounding errors
+std::int64_t floor_bound(double v) { return static_cast<std::int64_t>(std::floor(v + 1e-6)); }
+
 // the depth-first search with its state
 class GapSearch {
  public:
-  GapSearch(const GapInstance& g, const GapOptions& o) : g_(g), o_(o), t0_(Clock::now()) {
+  GapSearch(const GapInstance& g, const GapOptions& o) : g_(g), o_(o), t0_(Clock::now()), lagrangian_(g) {
     n_ = g.items();
     m_ = g.knapsacks();
     // items by decreasing profit per cheapest weight (weight 0 first)
@@ -44,16 +177,42 @@ class GapSearch {
     residual_ = g.capacities;
     current_.assign(static_cast<std::size_t>(n_), -1);
     best_.assign(static_cast<std::size_t>(n_), -1);
+    free_.assign(static_cast<std::size_t>(n_), 1);
+  }
+
+  // the root bounds alone (gap_surrogate_bound, gap_lagrangian_bound)
+  std::int64_t root_surrogate() { return surrogate(0, 0); }
+  std::int64_t root_lagrangian(int iterations) {
+    greedy();
+    std::int64_t target = best_value_;
+    const double l = lagrangian_.optimise(free_, residual_, iterations, target, [](const std::vector<double>&) {});
+    return floor_bound(l);
+  }
+
+  // starts the search from a known feasible solution and a known bound on the optimum
+  void seed(const std::vector<int>& assignment, std::optional<std::int64_t> upper_bound) {
+    offer(assignment);
+    if (upper_bound) known_bound_ = known_bound_ ? std::min(*known_bound_, *upper_bound) : *upper_bound;
   }
 
   GapResult run() {
     greedy();
-    root_bound_ = bound(0, 0);
+    root_bound_ = surrogate(0, 0);
+    if (o_.lagrangian_iterations > 0 && root_bound_ > best_value_) {
+      const double l = lagrangian_.optimise(free_, residual_, o_.lagrangian_iterations, best_value_,
+                                            [&](const std::vector<double>& x) { repair(x); });
+      use_lagrangian_ = true;
+      root_bound_ = std::min(root_bound_, floor_bound(l));
+    }
+    if (known_bound_) root_bound_ = std::min(root_bound_, *known_bound_);
+    root_bound_ = std::max(root_bound_, best_value_);
     if (root_bound_ > best_value_) dfs(0, 0);
     GapResult r;
     r.status = stopped_ ? SolveStatus::Feasible : SolveStatus::Optimal;
     r.value = best_value_;
-    r.upper_bound = stopped_ ? std::max(root_bound_, best_value_) : best_value_;
+    // on a limit: the largest bound of the nodes left open (each bounds its subtree)
+    r.upper_bound = stopped_ ? std::max(std::min(open_bound_, root_bound_), best_value_) : best_value_;
+    r.root_bound = root_bound_;
     r.assignment = best_;
     r.nodes = nodes_;
     r.seconds = seconds_since(t0_);
@@ -63,27 +222,63 @@ class GapSearch {
  private:
   // items by efficiency, each into the allowed knapsack where it fits with the least weight
   void greedy() {
-    std::vector<std::int64_t> res = g_.capacities;
     std::vector<int> a(static_cast<std::size_t>(n_), -1);
-    std::int64_t v = 0;
+    std::vector<std::int64_t> res = g_.capacities;
+    fill(a, res);
+    offer(a);
+  }
+
+  // completes `a` greedily: the items left out, by efficiency, into the allowed knapsack where
+  // they fit with the least weight
+  void fill(std::vector<int>& a, std::vector<std::int64_t>& res) const {
     for (int i : order_) {
+      if (a[static_cast<std::size_t>(i)] >= 0 || g_.profits[static_cast<std::size_t>(i)] == 0) continue;
       int bj = -1;
       for (int j = 0; j < m_; ++j) {
         if (!g_.may_assign(i, j) || g_.weight(i, j) > res[static_cast<std::size_t>(j)]) continue;
         if (bj < 0 || g_.weight(i, j) < g_.weight(i, bj)) bj = j;
       }
-      if (bj < 0 || g_.profits[static_cast<std::size_t>(i)] == 0) continue;
+      if (bj < 0) continue;
       a[static_cast<std::size_t>(i)] = bj;
       res[static_cast<std::size_t>(bj)] -= g_.weight(i, bj);
-      v += g_.profits[static_cast<std::size_t>(i)];
     }
-    best_ = a;
-    best_value_ = v;
   }
 
-  // profit so far plus the rounded-down Dantzig value of the surrogate knapsack of items
-  // order_[depth..]
-  std::int64_t bound(int depth, std::int64_t value) {
+  // takes `a` as the incumbent if it is better
+  void offer(const std::vector<int>& a) {
+    std::int64_t v = 0;
+    for (int i = 0; i < n_; ++i) {
+      if (a[static_cast<std::size_t>(i)] >= 0) v += g_.profits[static_cast<std::size_t>(i)];
+    }
+    if (v > best_value_ || best_.empty()) {
+      best_value_ = v;
+      best_ = a;
+    }
+  }
+
+  // a lagrangian LP solution made feasible: each item whole in one of the knapsacks whose LP
+  // took it whole (the largest share, then the least weight), capacities respected, then filled
+  void repair(const std::vector<double>& x) {
+    std::vector<int> a(static_cast<std::size_t>(n_), -1);
+    std::vector<std::int64_t> res = g_.capacities;
+    for (int i : order_) {
+      int bj = -1;
+      for (int j = 0; j < m_; ++j) {
+        const double v = x[static_cast<std::size_t>(i) * static_cast<std::size_t>(m_) + static_cast<std::size_t>(j)];
+        if (v < 0.999 || g_.weight(i, j) > res[static_cast<std::size_t>(j)]) continue;
+        if (bj < 0 || g_.weight(i, j) < g_.weight(i, bj)) bj = j;
+      }
+      if (bj < 0) continue;
+      a[static_cast<std::size_t>(i)] = bj;
+      res[static_cast<std::size_t>(bj)] -= g_.weight(i, bj);
+    }
+    fill(a, res);
+    offer(a);
+  }
+
+  // profit so far plus the rounded-down Dantzig value of the surrogate knapsack of the free
+  // items (one knapsack of capacity sum_j r_j, item i weighing its least w_ij where it fits)
+  std::int64_t surrogate(int depth, std::int64_t value) {
     std::int64_t cap = 0;
     for (std::int64_t r : residual_) cap += r;
     items_.clear();
@@ -116,25 +311,39 @@ class GapSearch {
     return total;
   }
 
+  // the bound of a node: the lagrangian with the root's multipliers (when on), then the
+  // surrogate; the smaller. With `stop_at` the surrogate is skipped once the lagrangian prunes.
+  std::int64_t bound(int depth, std::int64_t value, std::optional<std::int64_t> stop_at) {
+    std::int64_t b = std::numeric_limits<std::int64_t>::max();
+    if (use_lagrangian_) {
+      b = value + floor_bound(lagrangian_.value(free_, residual_, nullptr));
+      if (stop_at && b <= *stop_at) return b;
+    }
+    return std::min(b, surrogate(depth, value));
+  }
+
   bool limit_hit() {
     if (o_.node_limit > 0 && nodes_ >= o_.node_limit) return true;
     if (o_.time_limit_seconds > 0.0 && (nodes_ & 1023) == 0 && seconds_since(t0_) > o_.time_limit_seconds) return true;
     return false;
   }
 
+  // a node left unexplored by the limit: its bound joins the bound of the open nodes
+  void leave_open(int depth, std::int64_t value) { open_bound_ = std::max(open_bound_, bound(depth, value, std::nullopt)); }
+
   void dfs(int depth, std::int64_t value) {
-    if (stopped_) return;
-    ++nodes_;
-    if (limit_hit()) {
+    if (stopped_ || limit_hit()) {
       stopped_ = true;
+      leave_open(depth, value);
       return;
     }
+    ++nodes_;
     if (value > best_value_) {
       best_value_ = value;
       best_ = current_;
     }
     if (depth == n_) return;
-    if (bound(depth, value) <= best_value_) return;
+    if (bound(depth, value, best_value_) <= best_value_) return;
     const int i = order_[static_cast<std::size_t>(depth)];
     const std::int64_t p = g_.profits[static_cast<std::size_t>(i)];
     // knapsacks it fits, cheapest first
@@ -145,15 +354,16 @@ class GapSearch {
       }
       std::stable_sort(fits.begin(), fits.end(), [&](int a, int b) { return g_.weight(i, a) < g_.weight(i, b); });
     }
+    free_[static_cast<std::size_t>(i)] = 0;
     for (int j : fits) {
       residual_[static_cast<std::size_t>(j)] -= g_.weight(i, j);
       current_[static_cast<std::size_t>(i)] = j;
       dfs(depth + 1, value + p);
       current_[static_cast<std::size_t>(i)] = -1;
       residual_[static_cast<std::size_t>(j)] += g_.weight(i, j);
-      if (stopped_) return;
     }
     dfs(depth + 1, value);
+    free_[static_cast<std::size_t>(i)] = 1;
   }
 
   struct Item {
@@ -164,23 +374,39 @@ class GapSearch {
   const GapInstance& g_;
   const GapOptions& o_;
   Clock::time_point t0_;
+  Lagrangian lagrangian_;
+  bool use_lagrangian_ = false;
   int n_ = 0;
   int m_ = 0;
   std::vector<int> order_;
   std::vector<std::int64_t> residual_;
   std::vector<int> current_;
   std::vector<int> best_;
+  std::vector<char> free_;  // the item is not yet decided at this node
   std::vector<Item> items_;
   std::int64_t best_value_ = 0;
   std::int64_t root_bound_ = 0;
+  std::int64_t open_bound_ = 0;
+  std::optional<std::int64_t> known_bound_;  // a bound proven by someone else (seed)
   std::int64_t nodes_ = 0;
   bool stopped_ = false;
 };
+
+// the profit of an assignment
+std::int64_t gap_value(const GapInstance& g, const std::vector<int>& assignment) {
+  std::int64_t v = 0;
+  for (int i = 0; i < g.items(); ++i) {
+    if (assignment[static_cast<std::size_t>(i)] >= 0) v += g.profits[static_cast<std::size_t>(i)];
+  }
+  return v;
+}
 
 }  // namespace
 
 void GapOptions::validate() const {
   if (node_limit < 0) throw Error("gap options: node_limit must be >= 0");
+  if (lagrangian_iterations < 0) throw Error("gap options: lagrangian_iterations must be >= 0");
+  mkp.validate();
   if (!(time_limit_seconds >= 0.0) || !std::isfinite(time_limit_seconds)) {
     throw Error("gap options: time_limit_seconds must be a finite number >= 0");
   }
@@ -251,23 +477,27 @@ MkpInstance gap_to_mkp(const GapInstance& g) {
   return mkp;
 }
 
-GapResult solve_gap(const GapInstance& instance, const GapOptions& options) {
+GapResult solve_gap(const GapInstance& instance, const GapOptions& options, const std::vector<int>& start) {
   validate(instance);
   options.validate();
+  if (!start.empty() && !gap_is_feasible(instance, start)) throw Error("gap: the start assignment is not feasible");
+  // uniform weights: the MKP solver first; if its limit stops it, this search goes on from its
+  // solution and bound (both valid, the better of each kept)
+  std::optional<MkpResult> mkp;
   if (options.use_mkp && gap_weights_uniform(instance)) {
-    MkpOptions mo;
-    mo.node_limit = options.node_limit;
-    mo.time_limit_seconds = options.time_limit_seconds;
-    const MkpResult m = solve_mkp(gap_to_mkp(instance), mo);
-    GapResult r;
-    r.status = m.status;
-    r.value = m.value;
-    r.upper_bound = m.upper_bound;
-    r.assignment = m.assignment;
-    r.nodes = m.nodes;
-    r.seconds = m.seconds;
-    r.solved_as_mkp = true;
-    return r;
+    mkp = solve_mkp(gap_to_mkp(instance), options.mkp);
+    if (mkp->status == SolveStatus::Optimal && (start.empty() || gap_value(instance, start) <= mkp->value)) {
+      GapResult r;
+      r.status = mkp->status;
+      r.value = mkp->value;
+      r.upper_bound = mkp->upper_bound;
+      r.root_bound = mkp->upper_bound;
+      r.assignment = mkp->assignment;
+      r.nodes = mkp->nodes;
+      r.seconds = mkp->seconds;
+      r.solved_as_mkp = true;
+      return r;
+    }
   }
   if (instance.knapsacks() == 0 || instance.items() == 0) {
     GapResult r;
@@ -275,7 +505,32 @@ GapResult solve_gap(const GapInstance& instance, const GapOptions& options) {
     return r;
   }
   GapSearch search(instance, options);
-  return search.run();
+  if (mkp) search.seed(mkp->assignment, mkp->upper_bound);
+  if (!start.empty()) search.seed(start, std::nullopt);
+  GapResult r = search.run();
+  if (mkp) {
+    r.nodes += mkp->nodes;
+    r.seconds += mkp->seconds;
+    r.solved_as_mkp = true;
+  }
+  return r;
+}
+
+std::int64_t gap_surrogate_bound(const GapInstance& instance) {
+  validate(instance);
+  if (instance.knapsacks() == 0) return 0;
+  const GapOptions o;
+  GapSearch search(instance, o);
+  return search.root_surrogate();
+}
+
+std::int64_t gap_lagrangian_bound(const GapInstance& instance, int iterations) {
+  validate(instance);
+  if (iterations < 0) throw Error("gap lagrangian bound: iterations must be >= 0");
+  if (instance.knapsacks() == 0) return 0;
+  const GapOptions o;
+  GapSearch search(instance, o);
+  return search.root_lagrangian(iterations);
 }
 
 GapResult solve_gap_enumerate(const GapInstance& g) {

@@ -7,17 +7,29 @@
 //   x_ij in {0, 1},  x_ij = 0 where allowed[i][j] is false.
 // Items need not all be placed (the max-profit form). With w_ij the same in every allowed
 // knapsack it is the 0-1 multiple knapsack problem with assignment restrictions, and
-// solve_gap hands it to solve_mkp (mkp.h). Strongly NP-hard.
+// solve_gap hands it to solve_mkp (mkp.h) first; if solve_mkp's own limits (GapOptions::mkp)
+// stop it, the search below goes on from its solution and its bound. Strongly NP-hard.
 //
 // Method (solve_gap, weights that differ between knapsacks): depth-first branch and bound
 // over the items in order of decreasing p_i / min_j w_ij; item k goes into each allowed
-// knapsack it fits (cheapest weight first), or is left out. Bound at a node: the profit so far
-// plus the surrogate relaxation of the rest — one knapsack of capacity sum_j r_j (r the
-// residual capacities) in which item i weighs min w_ij over the allowed knapsacks it still
-// fits, its Dantzig (LP) value rounded down. Every solution of the node is feasible for that
-// knapsack, so the bound is valid. The incumbent starts from a greedy (items by efficiency,
-// each into the allowed knapsack where it fits with the least weight).
-// Complexity: O((m + 1)^n) nodes in the worst case, O(n (m + log n)) per node.
+// knapsack it fits (cheapest weight first), or is left out. Two bounds at a node, the smaller
+// used (each is the profit so far plus a relaxation of the free items):
+// - surrogate: one knapsack of capacity sum_j r_j (r the residual capacities) in which item i
+//   weighs min w_ij over the allowed knapsacks it still fits; its Dantzig (LP) value.
+// - lagrangian (Martello & Toth ch. 7; Fisher, Jaikumar & Van Wassenhove 1986): relaxing
+//   "each item at most once" with multipliers lambda_i >= 0 leaves one knapsack per knapsack,
+//   L = sum_i lambda_i + sum_j LP_j(p - lambda, w_.j, r_j), over the free items that fit some
+//   allowed knapsack. lambda by projected subgradient (Polyak steps towards the incumbent) at
+//   the root; at its best it is the LP bound of the generalised assignment, which charges
+//   each knapsack its own weights (the surrogate pools the capacities, and is weak when the
+//   items' cheapest knapsacks differ). Other nodes keep the root's multipliers (still valid).
+// Both are real and rounded down (profits are integers). The incumbent starts from a greedy
+// (items by efficiency, each into the allowed knapsack where it fits with the least weight),
+// improved by repairing every lagrangian LP solution (items it took whole, then the greedy).
+// Limits: on a node or time limit the search returns status Feasible, the best solution and
+// upper_bound = the largest bound of the nodes left open (>= the optimum, <= root_bound).
+// Complexity: O((m + 1)^n) nodes in the worst case, O(n (m + log n)) per node; the root's
+// subgradient O(iterations m n log n).
 //
 // Usage:
 //   dta::solvers::GapInstance g;
@@ -26,8 +38,10 @@
 //                6, 4};   // item 1
 //   dta::solvers::GapResult r = dta::solvers::solve_gap(g);   // r.value == 2, assignment {0, 1}
 //
-// Reference: S. Martello, P. Toth, "Knapsack Problems", Wiley 1990, chapter 7 (generalised
-// assignment, its relaxations and branch and bound); surrogate relaxation as in chapter 6.
+// References: S. Martello, P. Toth, "Knapsack Problems", Wiley 1990, chapter 7 (generalised
+// assignment, its relaxations and branch and bound); surrogate relaxation as in chapter 6;
+// M. L. Fisher, R. Jaikumar, L. N. Van Wassenhove, "A multiplier adjustment method for the
+// generalized assignment problem", Management Science 32 (1986) 1095-1103.
 #pragma once
 
 #include <cstdint>
@@ -56,7 +70,11 @@ struct GapInstance {
 struct GapOptions {
   std::int64_t node_limit = 0;      // stop after this many branch-and-bound nodes (0: no limit)
   double time_limit_seconds = 0.0;  // stop after this much wall time, seconds (0: no limit)
+  // subgradient iterations of the lagrangian bound at the root (0: the surrogate bound only)
+  int lagrangian_iterations = 300;
   bool use_mkp = true;              // hand instances with knapsack-independent weights to solve_mkp
+  // options of solve_mkp for those instances (its own limits: its nodes cost far more)
+  MkpOptions mkp;
   // throws dta::Error naming the bad field
   void validate() const;
 };
@@ -65,10 +83,11 @@ struct GapResult {
   SolveStatus status = SolveStatus::Optimal;  // Optimal, or Feasible when a limit stopped the search
   std::int64_t value = 0;                     // profit of `assignment`
   std::int64_t upper_bound = 0;               // proven bound on the optimum (== value if Optimal)
+  std::int64_t root_bound = 0;                // the bound at the root (>= upper_bound)
   std::vector<int> assignment;                // per item: its knapsack, or -1 if left out
   std::int64_t nodes = 0;                     // branch-and-bound nodes explored
   double seconds = 0.0;                       // wall time
-  bool solved_as_mkp = false;                 // the weights did not depend on the knapsack
+  bool solved_as_mkp = false;                 // the weights did not depend on the knapsack: solve_mkp ran
 };
 
 // Throws dta::Error on a malformed instance (sizes, negative numbers, overflowing sums).
@@ -80,9 +99,18 @@ bool gap_weights_uniform(const GapInstance& instance);
 // it is allowed nowhere). Throws dta::Error if the weights are not uniform.
 MkpInstance gap_to_mkp(const GapInstance& instance);
 
-// Exact (see the header comment); stops early on the limits of `options`, then upper_bound is
-// the root bound.
-GapResult solve_gap(const GapInstance& instance, const GapOptions& options = {});
+// Exact (see the header comment); stops early on the limits of `options` (options.mkp's for
+// instances handed to solve_mkp), then status is Feasible and upper_bound the bound of the
+// nodes left open.
+// `start`, if not empty, is a feasible assignment (one entry per item, as in GapResult) the
+// search starts from: the result is never worse than it (throws dta::Error if it is infeasible).
+GapResult solve_gap(const GapInstance& instance, const GapOptions& options = {}, const std::vector<int>& start = {});
+
+// The root bounds on their own (rounded down, >= the optimum): the surrogate, and the
+// lagrangian after `iterations` subgradient steps (0: at lambda = 0, every knapsack's LP over
+// all items).
+std::int64_t gap_surrogate_bound(const GapInstance& instance);
+std::int64_t gap_lagrangian_bound(const GapInstance& instance, int iterations = 300);
 
 // Tries all (m + 1)^n assignments: a cross-check for tiny instances. Throws dta::Error if
 // (m + 1)^n exceeds 10^7.
