@@ -189,43 +189,53 @@ void fill_subset_sum(const std::vector<std::int64_t>& wt, const std::vector<int>
     return;
   }
   constexpr std::int64_t kBudget = 4'000'000;
-  // greedy phase, heaviest first, leaving a residual of about 2 wmax for the DP over the
-  // lightest candidates (the most flexible for an exact fill) when the instance is large
+  // sums of k items of weights in [wlow, wmax] cover [k wlow, k wmax]; from k >= wlow /
+  // (wmax - wlow) on these ranges overlap, so the residual left to the DP must hold that many
+  // items (plus two) for an exact fill to be likely. Narrow weight ranges (strongly and inverse
+  // strongly correlated items, whose surrogate solution is the heavy end) need many; wlow is
+  // the weight at the 90 % position, so that a few light outliers do not decide
+  const std::int64_t wlow = wt[sz(cand[(cand.size() - 1) * 9 / 10])];
+  const std::int64_t items_kept =
+      std::clamp<std::int64_t>(wlow / std::max<std::int64_t>(1, wmax - wlow) + 2, 2, 16);
+  const std::int64_t keep = std::min(cap, items_kept * wmax);
   std::int64_t r = cap;
-  std::vector<int> order = cand;
-  std::size_t next = 0;
-  std::size_t last = order.size();
-  const std::int64_t keep = std::min(cap, 2 * wmax);
-  if (static_cast<std::int64_t>(cand.size()) * (cap + 1) > kBudget) {
-    // the pool: lightest items, as many as the DP budget allows for a residual of about 3 wmax
-    const std::int64_t pool_size = std::max<std::int64_t>(1, kBudget / (3 * wmax + 1));
-    last = order.size() > static_cast<std::size_t>(pool_size)
-               ? order.size() - static_cast<std::size_t>(pool_size)
-               : 0;
-    for (; next < last; ++next) {
-      const std::int64_t w = wt[sz(order[next])];
-      if (r - w < keep) break;
-      r -= w;
-      out.push_back(order[next]);
-    }
-    next = last;  // heavier items left over are not used for this knapsack
-    // too few heavy items: go on greedily into the lighter ones, lightest kept for the DP
-    while (r > keep + wmax && next < order.size()) {
-      const std::int64_t w = wt[sz(order[next])];
-      if (r - w < keep) break;
-      r -= w;
-      out.push_back(order[next]);
-      ++next;
-    }
-  }
   std::vector<int> pool;
-  for (std::size_t t = order.size(); t-- > next;) {
-    if (wt[sz(order[t])] <= r) pool.push_back(order[t]);
-    if (static_cast<std::int64_t>(pool.size() + 1) * (r + 1) > kBudget) break;
+  if (static_cast<std::int64_t>(cand.size()) * (cap + 1) > kBudget) {
+    // large: the DP pool is every stride-th candidate (so that it spans the whole weight
+    // range), as many as the budget allows for a residual of about keep + wmax; the others go
+    // in greedily, heaviest first, down to a residual of about keep
+    const std::size_t pool_size = static_cast<std::size_t>(std::clamp<std::int64_t>(
+        kBudget / (keep + wmax + 1), 1, static_cast<std::int64_t>(cand.size())));
+    std::vector<std::uint8_t> in_pool(cand.size(), 0);
+    for (std::size_t k = 0; k < pool_size; ++k) in_pool[k * cand.size() / pool_size] = 1;
+    for (std::size_t t = 0; t < cand.size(); ++t) {
+      if (in_pool[t]) continue;
+      const std::int64_t w = wt[sz(cand[t])];
+      if (r - w < keep) continue;
+      r -= w;
+      out.push_back(cand[t]);
+    }
+    for (std::size_t t = 0; t < cand.size(); ++t) {
+      if (!in_pool[t]) continue;
+      const std::int64_t w = wt[sz(cand[t])];
+      // too few other items: the heaviest pool items go in greedily too
+      if (r > keep + wmax && r - w >= keep) {
+        r -= w;
+        out.push_back(cand[t]);
+        continue;
+      }
+      if (w <= r) pool.push_back(cand[t]);
+    }
+    if (static_cast<std::int64_t>(pool.size() + 1) * (r + 1) > kBudget) {
+      pool.resize(static_cast<std::size_t>(std::max<std::int64_t>(1, kBudget / (r + 1) - 1)));
+    }
+  } else {
+    for (int c : cand) {
+      if (wt[sz(c)] <= r) pool.push_back(c);
+    }
   }
-  // heavier first in the DP, so that its first-reach table prefers them and leaves the light,
-  // flexible items to the knapsacks filled later
-  std::reverse(pool.begin(), pool.end());
+  // the pool heavier first: the DP's first-reach table then prefers heavy items and leaves
+  // the light, flexible ones to the knapsacks filled later
   if (r > kBudget) {
     // nothing sensible for a DP: plain greedy
     for (int c : pool) {
