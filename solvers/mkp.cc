@@ -518,6 +518,10 @@ class Search {
   // try to place `sel` (core items) into the residual knapsacks; complete placement -> true;
   // placements in split_bin_ (per item of sel), the residuals in split_res_
   bool split(const std::vector<int>& sel);
+  bool split_by_subset_sums(const std::vector<int>& sel);
+  bool place_complete_ = false;  // the last split_by_subset_sums placed everything
+  std::vector<int> saved_place_, saved_sorted_;
+  std::vector<std::int64_t> saved_pres_;
   bool pack(std::size_t t, std::int64_t suffix);
   // knapsack-by-knapsack search (Pisinger's mulknap): item i into the first open knapsack or
   // out of it (and out of its empty twins)
@@ -677,22 +681,33 @@ bool Search::pack(std::size_t t, std::int64_t suffix) {
 }
 
 bool Search::split(const std::vector<int>& sel) {
-  // few items: backtracking packing, heaviest first
-  if (sel.size() <= 64) {
-    sorted_ = sel;
-    std::sort(sorted_.begin(), sorted_.end(), [&](int a, int b) {
-      return c_.w[sz(a)] != c_.w[sz(b)] ? c_.w[sz(a)] > c_.w[sz(b)] : a < b;
-    });
-    place_.assign(sorted_.size(), -1);
-    pres_ = res_;
-    std::int64_t total = 0;
-    for (int i : sorted_) total += c_.w[sz(i)];
-    // a serious effort at the root, where closing the gap ends the whole search
-    pack_budget_ = nodes <= 1 ? 200'000 : 500 + 50 * static_cast<std::int64_t>(sorted_.size());
-    if (pack(0, total)) return true;
-  }
-  // many items (or the packing gave up): fill the knapsacks one at a time by subset sum,
-  // smallest residual first, candidates heaviest first
+  // the subset sums first (cheap); if they leave items out and there are few, a backtracking
+  // packing; if that fails too, the subset sums' partial placement stands
+  if (split_by_subset_sums(sel) || sel.size() > 64) return place_complete_;
+  saved_place_ = place_;
+  saved_pres_ = pres_;
+  saved_sorted_ = sorted_;
+  // backtracking packing, heaviest first
+  sorted_ = sel;
+  std::sort(sorted_.begin(), sorted_.end(), [&](int a, int b) {
+    return c_.w[sz(a)] != c_.w[sz(b)] ? c_.w[sz(a)] > c_.w[sz(b)] : a < b;
+  });
+  place_.assign(sorted_.size(), -1);
+  pres_ = res_;
+  std::int64_t total = 0;
+  for (int i : sorted_) total += c_.w[sz(i)];
+  // a serious effort at the root, where closing the gap ends the whole search
+  pack_budget_ = nodes <= 1 ? 200'000 : 500 + 50 * static_cast<std::int64_t>(sorted_.size());
+  if (pack(0, total)) return true;
+  place_.swap(saved_place_);
+  pres_.swap(saved_pres_);
+  sorted_.swap(saved_sorted_);
+  return false;
+}
+
+bool Search::split_by_subset_sums(const std::vector<int>& sel) {
+  // fill the knapsacks one at a time by subset sum, smallest residual first, candidates
+  // heaviest first
   sorted_ = sel;
   std::sort(sorted_.begin(), sorted_.end(), [&](int a, int b) {
     return c_.w[sz(a)] != c_.w[sz(b)] ? c_.w[sz(a)] > c_.w[sz(b)] : a < b;
@@ -722,7 +737,8 @@ bool Search::split(const std::vector<int>& sel) {
       ++placed;
     }
   }
-  return placed == sel.size();
+  place_complete_ = placed == sel.size();
+  return place_complete_;
 }
 
 std::int64_t Search::evaluate(int k) {
