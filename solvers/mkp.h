@@ -17,9 +17,12 @@
 //   items allowed in j that does not exceed c_j (a subset-sum, when cheap enough). The Dantzig
 //   bound of the same knapsack screens nodes before the exact knapsack is solved.
 // - bound and bound (Pisinger 1999, mulknap): the surrogate solution is split into the
-//   knapsacks (a small backtracking packing for few items, subset-sum filling of one knapsack
-//   after another for many); when every item of it finds a place, the bound is reached and
-//   the node is closed. Often this closes the root.
+//   knapsacks (subset-sum filling of one knapsack after another, smallest first, the DP's
+//   residual sized to the weight range; a small backtracking packing when that leaves some of
+//   few items out); when every item of it finds a place, the bound is reached and the node is
+//   closed. Often this closes the root. In the knapsack search the knapsacks the split left
+//   short are then refilled each by a 0-1 knapsack over its own items and the items placed
+//   nowhere, and at the root one 0-1 knapsack per knapsack in turn gives another incumbent.
 // - lagrangian bound (few items per knapsack, where the surrogate is weak): relaxing "each
 //   item at most once" with multipliers lambda_i >= 0 leaves one knapsack per knapsack,
 //   UB = sum_i lambda_i + sum_j KP_j(p - lambda); lambda by projected subgradient (Polyak
@@ -36,8 +39,16 @@
 //   bound above the incumbent are never generated; the last knapsack is a single 0-1
 //   knapsack; states (items used, knapsacks done) already searched with at least the same
 //   profit are not searched again (which also removes the symmetry of equal knapsacks).
-//   Branching on items otherwise: in order of decreasing efficiency item k goes into a
-//   knapsack it is allowed in and fits, or is left out. Symmetry: knapsacks with the same
+//   Knapsack by knapsack otherwise (Pisinger's mulknap): knapsacks in order of increasing
+//   capacity; at each node the first one some item may still enter is filled alone by a 0-1
+//   knapsack and the most efficient item of that filling is branched on: into the knapsack,
+//   or kept out of it (and out of the empty identical knapsacks after it, when no item is
+//   kept out of part of that run: a solution with the item in one of them maps onto one with
+//   it in the first). The bound test of Martello & Toth removes from the subtree every item
+//   past the surrogate's break item that, forced in, cannot lift the Dantzig bound above the
+//   incumbent.
+//   Branching on items (MkpSearch::Items): in order of decreasing efficiency item k goes into
+//   a knapsack it is allowed in and fits, or is left out. Symmetry: knapsacks with the same
 //   residual capacity and the same allowed items are interchangeable; only one is tried.
 //   Path dominance (Fukunaga 2011): once item k was left out, no later item i with
 //   w_i >= w_k and p_i <= p_k goes into a knapsack k was allowed in (swapping them gives a
