@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "model/error.h"
+#include "solvers/knapsack.h"
 
 namespace dta::solvers {
 
@@ -33,6 +34,10 @@ class Lagrangian {
   }
 
   const std::vector<double>& multipliers() const { return lambda_; }
+  void set_multipliers(const std::vector<double>& lambda) {
+    lambda_ = lambda;
+    sort_items();
+  }
 
   // sorts each knapsack's items by reduced profit per weight for the current multipliers
   void sort_items() {
@@ -80,15 +85,55 @@ class Lagrangian {
     return total;
   }
 
+  // L(lambda) with each knapsack's 0-1 optimum in place of its LP (Martello & Toth's bound
+  // with multipliers): reduced profits scaled by kScale and rounded up, so the value stays
+  // >= the true one; a knapsack stopped by its limit counts with its upper bound. x receives
+  // the 0-1 solutions.
+  double integer_value(const std::vector<char>& free, const std::vector<std::int64_t>& r, std::vector<double>* x) const {
+    constexpr double kScale = 65536.0;
+    double total = 0.0;
+    for (int i = 0; i < n_; ++i) {
+      if (free[static_cast<std::size_t>(i)] && fits_somewhere(i, r)) total += lambda_[static_cast<std::size_t>(i)];
+    }
+    if (x) x->assign(static_cast<std::size_t>(n_) * static_cast<std::size_t>(m_), 0.0);
+    KnapsackOptions ko;
+    ko.node_limit = 200'000;
+    for (int j = 0; j < m_; ++j) {
+      const std::int64_t rj = r[static_cast<std::size_t>(j)];
+      KnapsackInstance kp;
+      kp.capacity = rj;
+      std::vector<int> items;
+      for (int i : order_[static_cast<std::size_t>(j)]) {
+        const std::int64_t w = g_.weight(i, j);
+        if (!free[static_cast<std::size_t>(i)] || w > rj) continue;
+        items.push_back(i);
+        kp.profits.push_back(static_cast<std::int64_t>(std::ceil(reduced(i) * kScale)));
+        kp.weights.push_back(w);
+      }
+      if (items.empty()) continue;
+      const KnapsackResult k = solve_knapsack(kp, ko);
+      total += static_cast<double>(k.upper_bound) / kScale;
+      if (x) {
+        for (int t : k.selected) {
+          (*x)[static_cast<std::size_t>(items[static_cast<std::size_t>(t)]) * static_cast<std::size_t>(m_) +
+               static_cast<std::size_t>(j)] = 1.0;
+        }
+      }
+    }
+    return total;
+  }
+
   // projected subgradient with Polyak steps towards `target` (the incumbent); keeps the best
-  // multipliers found. Calls improve(x) with each LP solution so the caller can repair it into
-  // an incumbent. Returns the best L found.
+  // multipliers found. Calls improve(x) with each knapsack solution so the caller can repair
+  // it into an incumbent. Returns the best L found. integer: the 0-1 knapsacks (integer_value),
+  // else their LPs (value).
   template <typename Improve>
   double optimise(const std::vector<char>& free, const std::vector<std::int64_t>& r, int iterations,
-                  std::int64_t& target, Improve improve) {
+                  std::int64_t& target, bool integer, Improve improve) {
     sort_items();
     std::vector<double> x;
-    double best = value(free, r, &x);
+    auto eval = [&](std::vector<double>* out) { return integer ? integer_value(free, r, out) : value(free, r, out); };
+    double best = eval(&x);
     std::vector<double> best_lambda = lambda_;
     double theta = 2.0;
     int stall = 0;
@@ -107,15 +152,15 @@ class Lagrangian {
         grad[static_cast<std::size_t>(i)] = s;
         norm += s * s;
       }
-      if (norm <= 1e-12) break;  // the LP solutions place every item at most once: L is the LP optimum
-      const double current = value(free, r, nullptr);
+      if (norm <= 1e-12) break;  // the solutions place every item at most once: no better lambda along g
+      const double current = eval(nullptr);
       const double step = theta * std::max(current - static_cast<double>(target), 1e-3) / norm;
       for (int i = 0; i < n_; ++i) {
         double& l = lambda_[static_cast<std::size_t>(i)];
         l = std::max(0.0, l - step * grad[static_cast<std::size_t>(i)]);
       }
       sort_items();
-      const double v = value(free, r, &x);
+      const double v = eval(&x);
       if (v < best - 1e-9) {
         best = v;
         best_lambda = lambda_;
@@ -185,7 +230,7 @@ class GapSearch {
   std::int64_t root_lagrangian(int iterations) {
     greedy();
     std::int64_t target = best_value_;
-    const double l = lagrangian_.optimise(free_, residual_, iterations, target, [](const std::vector<double>&) {});
+    const double l = lagrangian_.optimise(free_, residual_, iterations, target, false, [](const std::vector<double>&) {});
     return floor_bound(l);
   }
 
@@ -199,10 +244,19 @@ class GapSearch {
     greedy();
     root_bound_ = surrogate(0, 0);
     if (o_.lagrangian_iterations > 0 && root_bound_ > best_value_) {
-      const double l = lagrangian_.optimise(free_, residual_, o_.lagrangian_iterations, best_value_,
+      const double l = lagrangian_.optimise(free_, residual_, o_.lagrangian_iterations, best_value_, false,
                                             [&](const std::vector<double>& x) { repair(x); });
       use_lagrangian_ = true;
       root_bound_ = std::min(root_bound_, floor_bound(l));
+      // the 0-1 knapsacks, from the LP's multipliers; the nodes keep the LP's (their bound
+      // is the LP one)
+      if (o_.integer_iterations > 0 && root_bound_ > best_value_) {
+        const std::vector<double> lp_lambda = lagrangian_.multipliers();
+        const double li = lagrangian_.optimise(free_, residual_, o_.integer_iterations, best_value_, true,
+                                               [&](const std::vector<double>& x) { repair(x); });
+        root_bound_ = std::min(root_bound_, floor_bound(li));
+        lagrangian_.set_multipliers(lp_lambda);
+      }
     }
     if (known_bound_) root_bound_ = std::min(root_bound_, *known_bound_);
     root_bound_ = std::max(root_bound_, best_value_);
@@ -406,6 +460,7 @@ std::int64_t gap_value(const GapInstance& g, const std::vector<int>& assignment)
 void GapOptions::validate() const {
   if (node_limit < 0) throw Error("gap options: node_limit must be >= 0");
   if (lagrangian_iterations < 0) throw Error("gap options: lagrangian_iterations must be >= 0");
+  if (integer_iterations < 0) throw Error("gap options: integer_iterations must be >= 0");
   mkp.validate();
   if (!(time_limit_seconds >= 0.0) || !std::isfinite(time_limit_seconds)) {
     throw Error("gap options: time_limit_seconds must be a finite number >= 0");

@@ -22,14 +22,17 @@
 //   allowed knapsack. lambda by projected subgradient (Polyak steps towards the incumbent) at
 //   the root; at its best it is the LP bound of the generalised assignment, which charges
 //   each knapsack its own weights (the surrogate pools the capacities, and is weak when the
-//   items' cheapest knapsacks differ). Other nodes keep the root's multipliers (still valid).
+//   items' cheapest knapsacks differ). Then, at the root only, a few more iterations with
+//   each knapsack's 0-1 optimum (solve_knapsack, knapsack.h) in place of its LP: Martello &
+//   Toth's relaxation of the assignment constraints, tighter by up to one item per knapsack.
+//   Other nodes use the LP form with the root's LP multipliers (still valid).
 // Both are real and rounded down (profits are integers). The incumbent starts from a greedy
 // (items by efficiency, each into the allowed knapsack where it fits with the least weight),
 // improved by repairing every lagrangian LP solution (items it took whole, then the greedy).
 // Limits: on a node or time limit the search returns status Feasible, the best solution and
 // upper_bound = the largest bound of the nodes left open (>= the optimum, <= root_bound).
 // Complexity: O((m + 1)^n) nodes in the worst case, O(n (m + log n)) per node; the root's
-// subgradient O(iterations m n log n).
+// subgradient O(iterations m n log n), plus m 0-1 knapsack solves per integer iteration.
 //
 // Usage:
 //   dta::solvers::GapInstance g;
@@ -72,6 +75,9 @@ struct GapOptions {
   double time_limit_seconds = 0.0;  // stop after this much wall time, seconds (0: no limit)
   // subgradient iterations of the lagrangian bound at the root (0: the surrogate bound only)
   int lagrangian_iterations = 300;
+  // then subgradient iterations with each knapsack's 0-1 optimum (solve_knapsack) in place of
+  // its LP, at the root (0: off)
+  int integer_iterations = 30;
   bool use_mkp = true;              // hand instances with knapsack-independent weights to solve_mkp
   // options of solve_mkp for those instances (its own limits: its nodes cost far more)
   MkpOptions mkp;

@@ -116,6 +116,31 @@ TEST(Gap, SubgradientTightensTheLagrangianBound) {
   EXPECT_EQ(3, gap_lagrangian_bound(g, 300));
 }
 
+// the 0-1 knapsacks of the lagrangian close what the LP knapsacks leave: two knapsacks of
+// capacity 5, three unit-profit items of weight 3 each everywhere. The LP relaxation lets each
+// knapsack take 5/3 items (bound floor(3) = 3 at best); the 0-1 knapsacks take one item each,
+// the optimum 1 + 1, and the search closes at the root.
+TEST(Gap, IntegerKnapsacksCloseTheRoot) {
+  GapInstance g;
+  g.profits = {1, 1, 1};
+  g.capacities = {5, 5};
+  g.weights = {3, 3,  //
+               3, 3,  //
+               3, 3};
+  GapOptions o;
+  o.use_mkp = false;
+  o.integer_iterations = 0;
+  const GapResult lp = solve_gap(g, o);
+  EXPECT_EQ(3, lp.root_bound);
+  EXPECT_EQ(1 + 1, lp.value);
+  o.integer_iterations = 30;
+  const GapResult r = solve_gap(g, o);
+  EXPECT_EQ(1 + 1, r.root_bound);
+  EXPECT_EQ(1 + 1, r.value);
+  EXPECT_EQ(0, r.nodes);
+  EXPECT_EQ(SolveStatus::Optimal, r.status);
+}
+
 // every bound is at least the optimum, on instances small enough to enumerate
 TEST(Gap, RootBoundsAreAtLeastTheOptimum) {
   Rng rng(23);
@@ -131,7 +156,7 @@ TEST(Gap, RootBoundsAreAtLeastTheOptimum) {
   }
 }
 
-// the search with the surrogate bound only, against enumeration
+// the search with the surrogate bound only, and with the LP lagrangian only, against enumeration
 TEST(Gap, SurrogateOnlySearchMatchesEnumeration) {
   Rng rng(29);
   for (int rep = 0; rep < 800; ++rep) {
@@ -143,6 +168,10 @@ TEST(Gap, SurrogateOnlySearchMatchesEnumeration) {
     o.lagrangian_iterations = 0;
     const GapResult r = solve_gap(g, o);
     ASSERT_EQ(solve_gap_enumerate(g).value, r.value) << "rep " << rep;
+    // the lagrangian with LP knapsacks only
+    o.lagrangian_iterations = 300;
+    o.integer_iterations = 0;
+    ASSERT_EQ(solve_gap_enumerate(g).value, solve_gap(g, o).value) << "rep " << rep;
     ASSERT_EQ(SolveStatus::Optimal, r.status);
     ASSERT_TRUE(gap_is_feasible(g, r.assignment));
   }
@@ -161,6 +190,7 @@ TEST(Gap, LimitStatusIsHonest) {
     o.use_mkp = false;
     o.node_limit = 1 + static_cast<std::int64_t>(rng.uniform_int(12));
     o.lagrangian_iterations = rep % 2 == 0 ? 0 : 300;
+    o.integer_iterations = rep % 3 == 0 ? 0 : 30;
     const GapResult r = solve_gap(g, o);
     ASSERT_TRUE(gap_is_feasible(g, r.assignment)) << "rep " << rep;
     ASSERT_LE(r.value, opt) << "rep " << rep;
@@ -239,6 +269,9 @@ TEST(Gap, MalformedInstancesAreErrors) {
   EXPECT_THROW(o.validate(), Error);
   o = {};
   o.lagrangian_iterations = -1;
+  EXPECT_THROW(o.validate(), Error);
+  o = {};
+  o.integer_iterations = -1;
   EXPECT_THROW(o.validate(), Error);
   o = {};
   o.mkp.node_limit = -1;
