@@ -17,6 +17,7 @@ packages=(
   python3                # end-to-end test driver
   gnuplot-nox            # dta plot: the study's charts
   chromium               # replay_test: the replay page in headless Chromium (large, ~100 MB installed)
+  clang libclang-rt-14-dev  # scripts/fuzz.sh: the libFuzzer targets (clang 14 and its fuzzer runtime)
 )
 
 missing=()
