@@ -36,7 +36,7 @@ void run_replay(const ReplayArgs& a, const GlobalOptions& global) {
   for (AllocatorKind kind : parse_allocator_list(a.allocators)) {
     TraceCollector trace;
     const RunResult result = run(scenario, data, kind, options, a.seed, &trace);
-    runs.push_back({std::string(to_string(kind)), std::move(trace.events), result.metrics, std::move(trace.messages)});
+    runs.push_back({std::string(to_string(kind)), std::move(trace.events), result.metrics, trace.messages.groups()});
   }
   write_file_atomically(a.out, replay_html(scenario, runs, options.endurance), false);
   std::cout << "replay: " << runs.size() << " run(s) of " << scenario.robots().size() << " robots and "

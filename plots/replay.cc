@@ -69,6 +69,7 @@ constexpr const char* kScript = R"JS(
     const m = document.createElement("div");
     m.className = "metrics";
     m.id = "metrics-" + ri;
+    wrap.style.width = canvas.width + "px";  // the counts wrap under their canvas, so runs sit side by side
     wrap.appendChild(h); wrap.appendChild(canvas); wrap.appendChild(m);
     document.getElementById("runs").appendChild(wrap);
     // cycle -> first event index of that cycle
@@ -139,15 +140,16 @@ constexpr const char* kScript = R"JS(
     // the central parties' place (broadcaster, contractor, planner, oracle, user)
     const hx = v.canvas.width / 2, hy = 10;
     if (v.hub) { ctx.fillStyle = "#444"; ctx.fillRect(hx - 5, hy - 5, 10, 10); ctx.fillText("centre", hx + 8, hy + 4); }
-    // messages of the last LIFE cycles, the most recent first, at most MAXDRAWN groups
-    let drawn = 0;
+    // messages of the last LIFE cycles, the most recent first, at most MAXDRAWN groups drawn
+    // (and 4 MAXDRAWN looked at: groups whose robot is not on the canvas are skipped)
+    let drawn = 0, seen = 0;
     const mg = v.msg;
     function end(i) {
       if (i === CENTRAL) return [hx, hy];
       if (i >= 0 && v.present[i]) return [v.rx[i] * s, v.ry[i] * s];
       return null;
     }
-    for (let i = v.mat - 1; i >= 0 && drawn < MAXDRAWN; --i) {
+    for (let i = v.mat - 1; i >= 0 && drawn < MAXDRAWN && seen < 4 * MAXDRAWN; --i, ++seen) {
       const o = i * 5, age = v.cycle - mg[o];
       if (age >= LIFE) break;
       const from = mg[o + 2], to = mg[o + 3], k = (age + 1) / LIFE;
@@ -229,11 +231,17 @@ constexpr const char* kScript = R"JS(
   document.getElementById("scenario-robots").textContent = String(nR);
   document.getElementById("scenario-tasks").textContent = String(nT);
   show(pos);
-  // #bench: time 200 frames (forward steps and backward seeks) and report the mean in the DOM
+  // #bench: time 200 frames (forward steps and backward seeks) and report the mean in the DOM;
+  // then 200 frames of playing at 16x (8 cycles a frame at 60 frames a second) from a quarter in
   if (/bench/.test(location.hash)) {
     const t0 = performance.now();
     for (let i = 0; i < 200; ++i) show(i % 2 ? (i * 37) % (D.maxCycle + 1) : i * D.maxCycle / 200);
     document.body.setAttribute("data-frame-ms", ((performance.now() - t0) / 200).toFixed(2));
+    const from = Math.floor(D.maxCycle / 4);
+    show(from);
+    const t1 = performance.now();
+    for (let i = 1; i <= 200; ++i) show(from + 8 * i);
+    document.body.setAttribute("data-play-ms", ((performance.now() - t1) / 200).toFixed(2));
   }
 })();
 )JS";
@@ -252,38 +260,37 @@ canvas { border: 1px solid #ccc; }
 
 }  // namespace
 
-std::vector<MessageGroup> group_messages(const Scenario& scenario, const std::vector<MessageEvent>& messages) {
-  std::map<std::int32_t, int> robot_index;
-  for (std::size_t i = 0; i < scenario.robots().size(); ++i) robot_index[scenario.robots()[i].id.value] = static_cast<int>(i);
-  const auto end_of = [&](const Address& a) {
-    if (a.party != Party::Robot) return kCentralParty;
-    const auto it = robot_index.find(a.robot.value);
-    if (it == robot_index.end()) throw Error("replay: a message names robot " + std::to_string(a.robot.value) + ", not in the scenario");
-    return it->second;
-  };
-  std::vector<MessageGroup> groups;
-  for (const MessageEvent& m : messages) {
-    const int from = end_of(m.from), to = end_of(m.to);
-    if (!groups.empty()) {
-      MessageGroup& g = groups.back();
-      if (g.cycle == m.cycle && g.type == m.type && g.task == m.task) {
-        // the same sender to another robot: a broadcast
-        if (g.from == from && to >= 0 && (g.to == kSeveralRobots || (g.to >= 0 && g.to != to))) {
-          g.to = kSeveralRobots;
-          ++g.count;
-          continue;
-        }
-        // another robot to the same recipient: replies converging (bids)
-        if (g.to == to && from >= 0 && (g.from == kSeveralRobots || (g.from >= 0 && g.from != from))) {
-          g.from = kSeveralRobots;
-          ++g.count;
-          continue;
-        }
+void MessageGrouper::add(const MessageEvent& m) {
+  const auto end_of = [](const Address& a) { return a.party == Party::Robot ? a.robot.value : kCentralParty; };
+  const std::int32_t from = end_of(m.from), to = end_of(m.to);
+  ++deliveries_;
+  if (!groups_.empty()) {
+    MessageGroup& g = groups_.back();
+    if (g.cycle == m.cycle && g.type == m.type) {
+      // a ring takes in more of its direction; a single delivery becomes one with another
+      // about the same task
+      const bool same_task = g.task == m.task;
+      // the same sender to another robot: a broadcast
+      if (g.from == from && to >= 0 && (g.to == kSeveralRobots || (same_task && g.to >= 0 && g.to != to))) {
+        g.to = kSeveralRobots;
+        ++g.count;
+        return;
+      }
+      // another robot to the same recipient: replies converging (bids)
+      if (g.to == to && from >= 0 && (g.from == kSeveralRobots || (same_task && g.from >= 0 && g.from != from))) {
+        g.from = kSeveralRobots;
+        ++g.count;
+        return;
       }
     }
-    groups.push_back({m.cycle, m.type, from, to, 1, m.task});
   }
-  return groups;
+  groups_.push_back({m.cycle, m.type, from, to, 1, m.task});
+}
+
+std::vector<MessageGroup> group_messages(const std::vector<MessageEvent>& messages) {
+  MessageGrouper g;
+  for (const MessageEvent& m : messages) g.add(m);
+  return g.groups();
 }
 
 std::string replay_html(const Scenario& scenario, const std::vector<ReplayRun>& runs, double endurance) {
@@ -333,12 +340,19 @@ std::string replay_html(const Scenario& scenario, const std::vector<ReplayRun>& 
     }
     data += "],\"msg\":[";
     first = true;
-    for (const MessageGroup& g : group_messages(scenario, run.messages)) {
+    // robots by their index in the scenario
+    const auto end_index = [&](std::int32_t end) {
+      if (end < 0) return end;
+      const auto it = robot_index.find(end);
+      if (it == robot_index.end()) throw Error("replay: a message names robot " + std::to_string(end) + ", not in the scenario");
+      return it->second;
+    };
+    for (const MessageGroup& g : run.messages) {
       max_cycle = std::max(max_cycle, g.cycle);
       if (!first) data += ',';
       first = false;
-      data += std::to_string(g.cycle) + "," + std::to_string(index_of(g.type)) + "," + std::to_string(g.from) + "," +
-              std::to_string(g.to) + "," + std::to_string(g.count);
+      data += std::to_string(g.cycle) + "," + std::to_string(index_of(g.type)) + "," + std::to_string(end_index(g.from)) +
+              "," + std::to_string(end_index(g.to)) + "," + std::to_string(g.count);
     }
     data += "]}";
   }

@@ -33,10 +33,31 @@ Scenario any_scenario(int tasks, int robots) {
   return generate_scenario(key, 1, data());
 }
 
+// a run's trace with every delivery kept one by one besides the page's groups
+struct Recorded {
+  ReplayRun run;
+  std::vector<MessageEvent> deliveries;
+};
+class KeepDeliveries final : public TraceCollector {
+ public:
+  void on_message(const MessageEvent& m) override {
+    TraceCollector::on_message(m);
+    deliveries.push_back(m);
+  }
+  std::vector<MessageEvent> deliveries;
+};
+
+Recorded recorded(const Scenario& s, AllocatorKind kind) {
+  KeepDeliveries trace;
+  const RunResult r = run(s, data(), kind, SimOptions{}, 1, &trace);
+  return {{std::string(to_string(kind)), std::move(trace.events), r.metrics, trace.messages.groups()},
+          std::move(trace.deliveries)};
+}
+
 ReplayRun replay_of(const Scenario& s, AllocatorKind kind) {
   TraceCollector trace;
   const RunResult r = run(s, data(), kind, SimOptions{}, 1, &trace);
-  return {std::string(to_string(kind)), std::move(trace.events), r.metrics, std::move(trace.messages)};
+  return {std::string(to_string(kind)), std::move(trace.events), r.metrics, trace.messages.groups()};
 }
 
 // the text of the element with `id` in a dumped DOM ("" when absent)
@@ -78,14 +99,21 @@ TEST(Replay, MessagesGroupIntoBroadcastsConvergingRepliesAndLines) {
       delivery(3, MessageType::Bid, robot(2), Address::contractor(), 1),
       // one award: a line
       delivery(3, MessageType::Award, Address::contractor(), robot(2), 1),
+      // another award about another task: a second line
+      delivery(3, MessageType::Award, Address::contractor(), robot(1), 2),
       // the same message in the next cycle is a new group
       delivery(4, MessageType::Award, Address::contractor(), robot(2), 1),
-      // robot 0 to robot 3 about another task
+      // robot 0 to robots 3 and 1 about two tasks: two lines
       delivery(4, MessageType::Intent, robot(0), robot(3), 2),
       delivery(4, MessageType::Intent, robot(0), robot(1), 3),
+      // calls for proposals of two auctions in one cycle: the ring of the first takes in the second
+      delivery(5, MessageType::CallForProposals, Address::contractor(), robot(0), 1),
+      delivery(5, MessageType::CallForProposals, Address::contractor(), robot(1), 1),
+      delivery(5, MessageType::CallForProposals, Address::contractor(), robot(0), 4),
+      delivery(5, MessageType::CallForProposals, Address::contractor(), robot(1), 4),
   };
-  const std::vector<MessageGroup> g = group_messages(s, m);
-  ASSERT_EQ(6u, g.size());
+  const std::vector<MessageGroup> g = group_messages(m);
+  ASSERT_EQ(8u, g.size());
   EXPECT_EQ(3, g[0].cycle);
   EXPECT_EQ(MessageType::TaskAnnounce, g[0].type);
   EXPECT_EQ(kCentralParty, g[0].from);
@@ -95,28 +123,40 @@ TEST(Replay, MessagesGroupIntoBroadcastsConvergingRepliesAndLines) {
   EXPECT_EQ(kCentralParty, g[1].to);
   EXPECT_EQ(2, g[1].count);
   EXPECT_EQ(kCentralParty, g[2].from);
-  EXPECT_EQ(2, g[2].to);
+  EXPECT_EQ(s.robots()[2].id.value, g[2].to);  // robots by id
   EXPECT_EQ(1, g[2].count);
-  EXPECT_EQ(4, g[3].cycle);
-  EXPECT_EQ(1, g[3].count);
+  EXPECT_EQ(s.robots()[1].id.value, g[3].to);
+  EXPECT_EQ(4, g[4].cycle);
+  EXPECT_EQ(1, g[4].count);
   // different tasks: one line each
-  EXPECT_EQ(0, g[4].from);
-  EXPECT_EQ(3, g[4].to);
-  EXPECT_EQ(1, g[5].to);
-  // a robot outside the scenario
-  EXPECT_THROW(group_messages(s, {delivery(0, MessageType::Bid, Address::of(RobotId{99}), Address::contractor(), 1)}),
-               Error);
+  EXPECT_EQ(s.robots()[0].id.value, g[5].from);
+  EXPECT_EQ(s.robots()[3].id.value, g[5].to);
+  EXPECT_EQ(s.robots()[1].id.value, g[6].to);
+  EXPECT_EQ(kSeveralRobots, g[7].to);
+  EXPECT_EQ(4, g[7].count);
+  // the grouper counts every delivery
+  MessageGrouper grouper;
+  for (const MessageEvent& e : m) grouper.add(e);
+  EXPECT_EQ(static_cast<std::int64_t>(m.size()), grouper.deliveries());
+  EXPECT_EQ(g.size(), grouper.groups().size());
+  // a message naming a robot outside the scenario stops the page
+  ReplayRun bad = replay_of(s, AllocatorKind::Utility);
+  bad.messages = group_messages({delivery(0, MessageType::Bid, Address::of(RobotId{99}), Address::contractor(), 1)});
+  EXPECT_THROW(replay_html(s, {bad}, SimOptions{}.endurance), Error);
 }
 
 TEST(Replay, EveryDeliveryIsRecordedAndGrouped) {
   const Scenario s = any_scenario(30, 6);
   for (AllocatorKind kind : {AllocatorKind::Utility, AllocatorKind::ContractNet}) {
-    const ReplayRun r = replay_of(s, kind);
+    const Recorded rec = recorded(s, kind);
+    const ReplayRun& r = rec.run;
     ASSERT_GT(r.metrics.messages, 0);
-    EXPECT_EQ(static_cast<std::size_t>(r.metrics.messages), r.messages.size());
+    EXPECT_EQ(static_cast<std::size_t>(r.metrics.messages), rec.deliveries.size());
+    // grouped as they came, the same groups as afterwards
+    EXPECT_EQ(group_messages(rec.deliveries).size(), r.messages.size());
     std::int64_t grouped = 0;
     int last_cycle = 0;
-    for (const MessageGroup& g : group_messages(s, r.messages)) {
+    for (const MessageGroup& g : r.messages) {
       grouped += g.count;
       EXPECT_LE(last_cycle, g.cycle);  // in cycle order, so the page counts in one pass
       last_cycle = g.cycle;
@@ -126,16 +166,15 @@ TEST(Replay, EveryDeliveryIsRecordedAndGrouped) {
 }
 
 TEST(Replay, LargeRunStaysCompact) {
-  // 200 robots and 2,000 tasks: the encoding stays a few megabytes
+  // 200 robots and 2,000 tasks: the encoding stays some megabytes
   const Scenario s = any_scenario(2000, 200);
   const ReplayRun r = replay_of(s, AllocatorKind::Utility);
   const std::string html = replay_html(s, {r}, SimOptions{}.endurance);
   EXPECT_GT(r.events.size(), 200000u);
   // at most 40 bytes an event (positions in tenths) and 30 bytes a message group
-  const std::size_t groups = group_messages(s, r.messages).size();
-  EXPECT_LT(html.size(), 40u * r.events.size() + 30u * groups);
+  EXPECT_LT(html.size(), 40u * r.events.size() + 30u * r.messages.size());
   // broadcasts are grouped: far fewer groups than deliveries
-  EXPECT_GT(r.messages.size(), 20u * groups);
+  EXPECT_GT(r.metrics.messages, 20 * static_cast<std::int64_t>(r.messages.size()));
 }
 
 // runs headless Chromium on `url`; returns its exit code, writes stdout to `out`, stderr to `err`
@@ -151,8 +190,9 @@ int chromium(const std::string& args, const std::string& url, const std::string&
 TEST(Replay, ChromiumRendersAndTheSliderMovesTheState) {
   if (find_program("chromium").empty()) GTEST_SKIP() << "chromium is not installed (scripts/install-deps.sh installs it)";
   const Scenario s = any_scenario(30, 6);
-  const ReplayRun uf = replay_of(s, AllocatorKind::Utility);
-  const ReplayRun cnp = replay_of(s, AllocatorKind::ContractNet);
+  const Recorded uf_rec = recorded(s, AllocatorKind::Utility), cnp_rec = recorded(s, AllocatorKind::ContractNet);
+  const ReplayRun& uf = uf_rec.run;
+  const ReplayRun& cnp = cnp_rec.run;
   ASSERT_GT(uf.metrics.tasks_completed, 0);
   const fs::path dir = fs::temp_directory_path() / ("dta_replay_test_" + std::to_string(::getpid()));
   fs::remove_all(dir);
@@ -164,11 +204,12 @@ TEST(Replay, ChromiumRendersAndTheSliderMovesTheState) {
   for (const TraceEvent& e : uf.events) last = std::max(last, e.cycle);
   for (const TraceEvent& e : cnp.events) last = std::max(last, e.cycle);
   // a cycle in which UF delivers messages: that of its middle delivery
-  ASSERT_FALSE(uf.messages.empty());
-  const int busy = uf.messages[uf.messages.size() / 2].cycle;
-  const auto sent_by = [](const ReplayRun& r, int cycle) {
+  ASSERT_FALSE(uf_rec.deliveries.empty());
+  const int busy = uf_rec.deliveries[uf_rec.deliveries.size() / 2].cycle;
+  // deliveries of the run up to a cycle, counted one by one
+  const auto sent_by = [](const Recorded& r, int cycle) {
     std::size_t n = 0;
-    for (const MessageEvent& m : r.messages) n += m.cycle <= cycle ? 1 : 0;
+    for (const MessageEvent& m : r.deliveries) n += m.cycle <= cycle ? 1 : 0;
     return n;
   };
   const std::string url = "file://" + page;
@@ -196,12 +237,12 @@ TEST(Replay, ChromiumRendersAndTheSliderMovesTheState) {
   EXPECT_EQ("completed: " + std::to_string(cnp.metrics.tasks_completed), element_text(shots[2].dom, "completed-1"));
   // the page's message count at each time is the run's count up to that cycle
   for (const Shot& sh : shots) {
-    EXPECT_EQ("messages so far: " + std::to_string(sent_by(uf, sh.cycle)) + " of " + std::to_string(uf.metrics.messages),
+    EXPECT_EQ("messages so far: " + std::to_string(sent_by(uf_rec, sh.cycle)) + " of " + std::to_string(uf.metrics.messages),
               element_text(sh.dom, "messages-0")) << "cycle " << sh.cycle;
-    EXPECT_EQ("messages so far: " + std::to_string(sent_by(cnp, sh.cycle)) + " of " + std::to_string(cnp.metrics.messages),
+    EXPECT_EQ("messages so far: " + std::to_string(sent_by(cnp_rec, sh.cycle)) + " of " + std::to_string(cnp.metrics.messages),
               element_text(sh.dom, "messages-1")) << "cycle " << sh.cycle;
   }
-  EXPECT_EQ(static_cast<std::size_t>(uf.metrics.messages), sent_by(uf, last));
+  EXPECT_EQ(static_cast<std::size_t>(uf.metrics.messages), sent_by(uf_rec, last));
   // in a cycle with deliveries, messages are drawn (groups of that cycle at least)
   const std::string drawn = element_text(shots[1].dom, "msgdrawn-0");
   ASSERT_EQ(0u, drawn.find("message groups drawn: ")) << drawn;
