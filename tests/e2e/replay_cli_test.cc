@@ -1,8 +1,13 @@
-// `dta replay` end to end: the real binary on real scenario files writes one self-contained
-// page holding the scenario and the runs; bad inputs fail with a message and write nothing.
+// The pictures end to end. `dta replay`: the real binary on real scenario files writes one
+// self-contained page holding the scenario and the runs; bad inputs fail with a message and
+// write nothing. `dta plot` of the real outputs of `dta gap`, `dta hardness growth` and
+// `dta tune`, recognised by their files.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <string>
@@ -12,6 +17,7 @@
 #include "model/scenario.h"
 #include "sim/allocator.h"
 #include "sim/run.h"
+#include "sim/stats.h"
 #include "tests/e2e/run_dta.h"
 
 namespace dta {
@@ -154,6 +160,107 @@ TEST(ReplayCli, BadInputsFailWithAMessageAndWriteNothing) {
   r = run_dta({"replay", scenario, "--out", dir});
   EXPECT_EQ(1, r.exit_code) << r.err;
   EXPECT_TRUE(std::filesystem::is_directory(dir));
+}
+
+// width and height of a PNG from its IHDR chunk, {0, 0} if not a PNG
+std::pair<std::uint32_t, std::uint32_t> png_size(const std::string& path) {
+  const std::string b = read_file(path);
+  if (b.size() < 24 || b.compare(0, 8, "\x89PNG\r\n\x1a\n") != 0 || b.compare(12, 4, "IHDR") != 0) return {0, 0};
+  auto be = [&](std::size_t at) {
+    std::uint32_t v = 0;
+    for (std::size_t k = 0; k < 4; ++k) v = (v << 8) | static_cast<unsigned char>(b[at + k]);
+    return v;
+  };
+  return {be(16), be(20)};
+}
+
+void expect_chart(const std::string& png) {
+  ASSERT_TRUE(std::filesystem::exists(png)) << png;
+  EXPECT_GT(std::filesystem::file_size(png), 8000u) << png;
+  EXPECT_EQ((std::pair<std::uint32_t, std::uint32_t>{900, 600}), png_size(png)) << png;
+}
+
+// the rows of a data file that are not comments, split at blanks
+std::vector<std::vector<std::string>> data_rows(const std::string& path) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(read_file(path));
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream f(line);
+    std::vector<std::string> row;
+    for (std::string w; f >> w;) row.push_back(w);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+TEST(PlotCli, GapChartOfARealGapRunHoldsItsPerFamilyMeans) {
+  const std::string dir = temp_dir();
+  const auto g = run_dta({"gap", "--family", "ANY", "--tasks", "2,5", "--robots", "1,2", "--count", "3", "--no-lp",
+                          "--threads", "1", "--allocators", "uf,rs,cnp", "--out", dir + "/gap"});
+  ASSERT_EQ(0, g.exit_code) << g.err;
+  const auto r = run_dta({"plot", dir + "/gap"});
+  ASSERT_EQ(0, r.exit_code) << r.err;
+  EXPECT_TRUE(has(r.out, "plot: 1 gap chart in " + dir + "/gap/plots")) << r.out;
+  expect_chart(dir + "/gap/plots/gap_by_family.png");
+  // the chart's numbers: gap.json's per-family mean (a fraction) in %, its count, and the 95% t
+  // interval mean +- t(0.975, n-1) sd / sqrt(n); gap.csv holds the gaps to 6 decimals
+  const nlohmann::json j = nlohmann::json::parse(read_file(dir + "/gap/gap.json"));
+  const nlohmann::json& family = j.at("families").at(0);
+  const auto rows = data_rows(dir + "/gap/plots/gap_by_family.dat");
+  ASSERT_EQ(1u, rows.size());
+  ASSERT_EQ(1u + 3 * 5, rows[0].size());
+  EXPECT_EQ(family.at("family").get<std::string>(), rows[0][0]);
+  const char* allocators[] = {"uf", "rs", "cnp"};
+  for (std::size_t a = 0; a < 3; ++a) {
+    const nlohmann::json& cell = family.at("gap").at(allocators[a]);
+    const double n = cell.at("count").get<double>();
+    const double mean = 100.0 * cell.at("mean").get<double>();
+    const double half = student_t_quantile(0.975, n - 1) * 100.0 * cell.at("sd").get<double>() / std::sqrt(n);
+    EXPECT_NEAR(mean, std::stod(rows[0][1 + 5 * a]), 1e-3) << allocators[a];
+    EXPECT_NEAR(mean - half, std::stod(rows[0][2 + 5 * a]), 1e-3) << allocators[a];
+    EXPECT_NEAR(mean + half, std::stod(rows[0][3 + 5 * a]), 1e-3) << allocators[a];
+    EXPECT_EQ(std::to_string(cell.at("count").get<int>()), rows[0][4 + 5 * a]);
+  }
+}
+
+TEST(PlotCli, GrowthAndTuneChartsOfRealRuns) {
+  const std::string dir = temp_dir();
+  auto r = run_dta({"hardness", "growth", "--class", "unc,ss", "--n", "10,20", "--m", "2", "--count", "2", "--out",
+                    dir + "/growth"});
+  ASSERT_EQ(0, r.exit_code) << r.err;
+  r = run_dta({"plot", dir + "/growth/growth.csv", "--out", dir + "/growth-plots"});
+  ASSERT_EQ(0, r.exit_code) << r.err;
+  EXPECT_TRUE(has(r.out, "plot: 2 growth charts")) << r.out;
+  expect_chart(dir + "/growth-plots/growth_seconds.png");
+  expect_chart(dir + "/growth-plots/growth_nodes.png");
+  // two classes x two n: two blocks of two rows, 2 instances each
+  const auto rows = data_rows(dir + "/growth-plots/growth_nodes.dat");
+  ASSERT_EQ(4u, rows.size());
+  for (const auto& row : rows) EXPECT_EQ("2", row.at(4));
+
+  r = run_dta({"tune", "--family", "ANY", "--tasks", "5", "--robots", "2", "--budget", "10", "--train", "4",
+               "--validation", "4", "--test", "10", "--candidates", "2", "--bootstrap", "200", "--threads", "1", "--out",
+               dir + "/tune"});
+  ASSERT_EQ(0, r.exit_code) << r.err;
+  r = run_dta({"plot", dir + "/tune", "--kind", "tune"});
+  ASSERT_EQ(0, r.exit_code) << r.err;
+  expect_chart(dir + "/tune/plots/tune_trace.png");
+  // the test pool's picked mean is the last point
+  const nlohmann::json j = nlohmann::json::parse(read_file(dir + "/tune/result.json"));
+  const auto trace = data_rows(dir + "/tune/plots/tune_trace.dat");
+  ASSERT_FALSE(trace.empty());
+  EXPECT_DOUBLE_EQ(j.at("repeats").at(0).at("test").at("mean_tuned").get<double>(), std::stod(trace.back().at(1)));
+
+  // a kind that does not fit, an unknown kind, bench-only options
+  r = run_dta({"plot", dir + "/growth", "--kind", "tune", "--out", dir + "/x"});
+  EXPECT_EQ(1, r.exit_code) << r.err;
+  r = run_dta({"plot", dir + "/growth", "--kind", "histogram", "--out", dir + "/x"});
+  EXPECT_EQ(1, r.exit_code) << r.err;
+  EXPECT_TRUE(has(r.err, "unknown plot input kind 'histogram'")) << r.err;
+  r = run_dta({"plot", dir + "/growth", "--method", "createPercentTasksCompleteVsNumTasksChart", "--out", dir + "/x"});
+  EXPECT_EQ(1, r.exit_code) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/x"));
 }
 
 }  // namespace
