@@ -12,6 +12,7 @@
 #include <sstream>
 #include <thread>
 
+#include "app/allocator_flags.h"
 #include "app/cli_util.h"
 #include "app/commands.h"
 #include "benchmarks/suites.h"
@@ -86,6 +87,7 @@ struct BenchArgs {
   bool no_progress = false;
   bool quiet = false;
   bool plots = false;  // --plots: draw the charts into OUT/plots at the end
+  AllocatorFlags allocator;  // communication range and the baselines' parameters
 };
 
 void run_bench_command(const BenchArgs& a, const GlobalOptions& global) {
@@ -121,6 +123,7 @@ void run_bench_command(const BenchArgs& a, const GlobalOptions& global) {
       std::cerr << "dta bench: " << a.config << ": ignored keys without meaning here: " << keys << "\n";
     }
   }
+  apply_allocator_flags(a.allocator, opts.sim);
   HarnessOptions h;
   h.threads = a.threads;
   h.shard = parse_shard(a.shard);
@@ -205,6 +208,7 @@ void add_bench_commands(CLI::App& root, const GlobalOptions& global) {
   bench->add_flag("--no-progress", bench_args->no_progress, "no progress line, even on a terminal");
   bench->add_flag("--quiet", bench_args->quiet, "print only the final line, not the tables");
   bench->add_flag("--plots", bench_args->plots, "draw the study's charts into OUT/plots at the end (gnuplot; see `dta plot`)");
+  add_allocator_flags(bench, bench_args->allocator);
   bench->callback([bench_args, &global] { run_bench_command(*bench_args, global); });
 
   // merge

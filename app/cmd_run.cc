@@ -13,6 +13,7 @@
 #include <thread>
 #include <vector>
 
+#include "app/allocator_flags.h"
 #include "app/cli_util.h"
 #include "app/commands.h"
 #include "model/capability_data.h"
@@ -59,6 +60,7 @@ struct SimFlags {
   bool normalize_weights = false;
   bool no_early_stop = false;
   std::optional<std::string> oracle;  // KS: who plans
+  AllocatorFlags allocator;           // communication range and the baselines' parameters
 };
 
 void add_sim_flags(CLI::App* cmd, SimFlags& f) {
@@ -74,6 +76,7 @@ void add_sim_flags(CLI::App* cmd, SimFlags& f) {
   cmd->add_flag("--normalize-weights", f.normalize_weights, "scale configured weights to sum to 1");
   cmd->add_flag("--no-early-stop", f.no_early_stop, "simulate every cycle to the horizon");
   cmd->add_option("--oracle", f.oracle, "KS: who plans: firstfit (the study's), exact or route (default firstfit)");
+  add_allocator_flags(cmd, f.allocator);
 }
 
 struct Setup {
@@ -115,6 +118,7 @@ Setup make_setup(const SimFlags& f) {
   if (f.private_transmissions) s.options.transmitted_private = true;
   if (f.no_early_stop) s.options.early_stop = false;
   if (f.oracle) s.options.oracle = parse_oracle(*f.oracle);
+  apply_allocator_flags(f.allocator, s.options);
   s.options.validate();
   return s;
 }
@@ -156,7 +160,7 @@ std::string csv_header() {
       "scenario,allocator,seed,tasks_total,tasks_completed,pct_complete,reactivity,distance_per_task,"
       "fleet_distance_per_task,utility_achieved,fairness,messages,messages_dropped,cycles_run";
   for (int t = 0; t < kMessageTypeCount; ++t) h += ",msg_" + std::string(to_string(static_cast<MessageType>(t)));
-  return h + "\n";
+  return h + ",messages_out_of_range\n";
 }
 
 std::string csv_quote(const std::string& s) {
@@ -174,7 +178,7 @@ std::string csv_row(const std::string& scenario, AllocatorKind k, std::uint64_t 
                     std::to_string(m.messages) + "," + std::to_string(m.messages_dropped) + "," +
                     std::to_string(m.cycles_run);
   for (std::int64_t c : m.messages_by_type) row += "," + std::to_string(c);
-  return row + "\n";
+  return row + "," + std::to_string(m.messages_out_of_range) + "\n";
 }
 
 nlohmann::json opt_json(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); }
@@ -199,6 +203,7 @@ nlohmann::json run_json(const std::string& scenario, AllocatorKind k, std::uint6
   j["fairness"] = m.fairness;
   j["messages"] = m.messages;
   j["messages_dropped"] = m.messages_dropped;
+  j["messages_out_of_range"] = m.messages_out_of_range;
   j["cycles_run"] = m.cycles_run;
   nlohmann::json by_type = nlohmann::json::object();
   for (int t = 0; t < kMessageTypeCount; ++t) {
@@ -414,7 +419,7 @@ void add_run_commands(CLI::App& root, const GlobalOptions& global) {
     auto f = std::make_shared<RunFlags>();
     CLI::App* cmd = root.add_subcommand("run", "simulate scenarios with allocators; one row (CSV) or object (JSON) per run");
     cmd->add_option("SCENARIO", f->scenarios, "scenario files (default: the config's ScenarioFileName.N)");
-    cmd->add_option("--allocator", f->allocators, "uf, rs, cnp, ks (or the study's class names), comma separated, or all");
+    cmd->add_option("--allocator", f->allocators, "uf, rs, cnp, ks (or the study's class names), greedy, hungarian, uf-intent, ssi, cbba, comma separated, or all (the study's four)");
     cmd->add_option("--seed", f->seed, "run seed (RS streams, message loss)")->default_val(1);
     cmd->add_option("--threads", f->threads, "runs at once (results are the same for any count)")
         ->default_val(1)

@@ -128,6 +128,49 @@ std::vector<SuiteDef> build_suites() {
   knapsack.variants = {plain("UF", AllocatorKind::Utility), plain("KS", AllocatorKind::Knapsack)};
   out.push_back(knapsack);
 
+  SuiteDef allocators;
+  allocators.name = "allocators";
+  allocators.title = "Every allocator: the study's four and issue 10's baselines";
+  allocators.description =
+      "UF, RS, CNP, KS, greedy, hungarian, SSI, uf-intent and CBBA on the four families x tasks 1..100 x robots 1..10";
+  allocators.families = comparison.families;
+  allocators.task_counts = kTasks;
+  allocators.robot_counts = kRobots;
+  allocators.variants = comparison.variants;
+  for (SuiteVariant v : {plain("greedy", AllocatorKind::Greedy), plain("hungarian", AllocatorKind::Hungarian),
+                         plain("SSI", AllocatorKind::Ssi), plain("uf-intent", AllocatorKind::UtilityIntent),
+                         plain("CBBA", AllocatorKind::Cbba)}) {
+    allocators.variants.push_back(v);
+  }
+  allocators.notes = {
+      "greedy and hungarian are central planners (fleet tracking free, messages only on changes); SSI runs a central "
+      "auctioneer; uf-intent and CBBA are decentralised (docs/allocators.md)."};
+  out.push_back(allocators);
+
+  // a few communication ranges, the same for robots and for the central parties (at the centre)
+  SuiteDef range;
+  range.name = "range";
+  range.title = "Limited communication range (robots and central parties alike)";
+  range.description = "UF, CNP, CBBA and uf-intent with comm and central range unlimited, 400, 200 and 100";
+  range.families = {homogeneous(), central()};
+  range.task_counts = {10, 25, 50};
+  range.robot_counts = {5, 10};
+  range.scenarios_per_set = 20;
+  for (const std::optional<double>& radius : {std::optional<double>(), std::optional<double>(400.0),
+                                              std::optional<double>(200.0), std::optional<double>(100.0)}) {
+    const std::string tag = radius ? " r=" + short_num(*radius) : " r=inf";
+    for (SuiteVariant v : {plain("UF", AllocatorKind::Utility), plain("CNP", AllocatorKind::ContractNet),
+                           plain("CBBA", AllocatorKind::Cbba), plain("uf-intent", AllocatorKind::UtilityIntent)}) {
+      v.name += tag;
+      v.comm_range = radius;
+      v.central_range = radius;
+      range.variants.push_back(v);
+    }
+  }
+  range.notes = {"r: the radius of delivery between robots and between a robot and the broadcaster / contractor "
+                 "at the area's centre; messages out of range are neither delivered nor counted."};
+  out.push_back(range);
+
   return out;
 }
 
@@ -151,6 +194,12 @@ void add_sim_settings(const SimOptions& o, std::vector<std::pair<std::string, st
   s.emplace_back("transmitted_private", o.transmitted_private ? "true" : "false");
   s.emplace_back("message_loss", fmt(o.message_loss));
   s.emplace_back("oracle", std::string(to_string(o.oracle)));
+  s.emplace_back("hungarian_cost", std::string(to_string(o.hungarian_cost)));
+  s.emplace_back("intent_margin", fmt(o.intent_margin));
+  s.emplace_back("cbba_bundle_size", std::to_string(o.cbba_bundle_size));
+  s.emplace_back("cbba_discount", fmt(o.cbba_discount));
+  s.emplace_back("comm_range", fmt(o.comm_range));
+  s.emplace_back("central_range", fmt(o.central_range));
 }
 
 }  // namespace
@@ -198,6 +247,7 @@ std::vector<MetricColumn> run_metric_columns() {
   for (int t = 0; t < kMessageTypeCount; ++t) {
     c.push_back({"msg_" + std::string(to_string(static_cast<MessageType>(t))), "", 0, false});
   }
+  c.push_back({"messages_out_of_range", "", 0, false});
   return c;
 }
 
@@ -217,6 +267,7 @@ std::vector<std::optional<double>> run_metric_values(const RunResult& result) {
       static_cast<double>(m.messages_dropped),
   };
   for (int t = 0; t < kMessageTypeCount; ++t) v.push_back(static_cast<double>(m.messages_by_type[static_cast<std::size_t>(t)]));
+  v.push_back(static_cast<double>(m.messages_out_of_range));
   return v;
 }
 
@@ -226,6 +277,8 @@ SimOptions variant_options(const SimOptions& base, const SuiteVariant& variant) 
   if (variant.proximity) o.utility.proximity = *variant.proximity;
   if (variant.sigmoid_m) o.utility.sigmoid_m = *variant.sigmoid_m;
   if (variant.sigmoid_s) o.utility.sigmoid_s = *variant.sigmoid_s;
+  if (variant.comm_range) o.comm_range = *variant.comm_range;
+  if (variant.central_range) o.central_range = *variant.central_range;
   return o;
 }
 

@@ -8,7 +8,8 @@
 //
 // Suites: comparison (UF, RS, CNP, KS on the four families), weights (the five weight sets with
 // UF), proximity (linear against nine sigmoid (m, s) settings with UF), knapsack (UF against KS
-// on the homogeneous family).
+// on the homogeneous family), allocators (every allocator, the study's nine and issue 10's
+// baselines, on the four families), range (UF, CNP, CBBA, uf-intent at a few communication ranges).
 #pragma once
 
 #include <optional>
@@ -40,6 +41,8 @@ struct SuiteVariant {
   std::optional<ProximityKind> proximity;  // replaces the base proximity function
   std::optional<double> sigmoid_m;         // replaces m (distance units)
   std::optional<double> sigmoid_s;         // replaces s (distance units)
+  std::optional<double> comm_range;        // replaces SimOptions::comm_range (distance units)
+  std::optional<double> central_range;     // replaces SimOptions::central_range (distance units)
 };
 
 struct SuiteDef {

@@ -17,7 +17,7 @@ const CapabilityData& data() {
 TEST(Suites, TheStudysSuitesExist) {
   std::vector<std::string> names;
   for (const SuiteDef& s : suites()) names.push_back(s.name);
-  EXPECT_EQ((std::vector<std::string>{"comparison", "weights", "proximity", "knapsack"}), names);
+  EXPECT_EQ((std::vector<std::string>{"comparison", "weights", "proximity", "knapsack", "allocators", "range"}), names);
   EXPECT_THROW(find_suite("nosuch"), Error);
 }
 
@@ -107,6 +107,44 @@ TEST(Suites, TheRunnerGivesOneValuePerColumnAndMatchesTheSimulator) {
     EXPECT_EQ(direct.metrics.pct_complete, values[1]);
     EXPECT_EQ(static_cast<double>(direct.metrics.messages), values[5]);
   }
+}
+
+// every allocator by name on the comparison's grid; the baselines' options are in the fingerprint
+TEST(Suites, AllocatorsRunsEveryAllocator) {
+  const SuiteDef& s = find_suite("allocators");
+  std::set<AllocatorKind> kinds;
+  for (const SuiteVariant& v : s.variants) kinds.insert(v.allocator);
+  EXPECT_EQ(allocator_kinds().size(), kinds.size());
+  EXPECT_EQ(s.families.size(), find_suite("comparison").families.size());
+  SuiteRunOptions opts;
+  opts.scenarios_per_set = 1;
+  const BenchPlan a = make_plan(s, opts);
+  for (const char* key : {"hungarian_cost", "intent_margin", "cbba_bundle_size", "cbba_discount", "comm_range",
+                          "central_range"}) {
+    bool found = false;
+    for (const auto& kv : a.meta.settings) found = found || kv.first == key;
+    EXPECT_TRUE(found) << key;
+  }
+  // a different range, margin or bundle size is a different fingerprint (resuming is refused)
+  for (int change = 0; change < 3; ++change) {
+    SuiteRunOptions other = opts;
+    if (change == 0) other.sim.comm_range = 200.0;
+    if (change == 1) other.sim.intent_margin = 0.1;
+    if (change == 2) other.sim.cbba_bundle_size = 3;
+    EXPECT_NE(a.meta.fingerprint, make_plan(s, other).meta.fingerprint) << change;
+  }
+}
+
+// the range suite: each radius applied to robots and central parties alike
+TEST(Suites, RangeVariantsSetTheRadius) {
+  const SuiteDef& s = find_suite("range");
+  ASSERT_EQ(4u * 4, s.variants.size());
+  EXPECT_EQ("UF r=inf", s.variants[0].name);
+  EXPECT_FALSE(s.variants[0].comm_range);
+  const SimOptions o = variant_options(SimOptions{}, s.variants[15]);
+  EXPECT_EQ("uf-intent r=100", s.variants[15].name);
+  EXPECT_EQ(100.0, o.comm_range);
+  EXPECT_EQ(100.0, o.central_range);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@ add_library(dta_sim
   coordinators.cc
   planner.cc
   ssi.cc
+  cbba.cc
   simulation.cc
   run.cc
   verification.cc
@@ -25,6 +26,8 @@ if(DTA_BUILD_TESTS)
       planner_test.cc
       intent_test.cc
       ssi_test.cc
+      cbba_test.cc
+      range_test.cc
     LIBS dta_sim
     LABELS threaded)  # properties_test: the golden hash on 1 and 2 threads
   dta_add_test(harness_test SOURCES stats_test.cc harness_test.cc LIBS dta_sim nlohmann_json::nlohmann_json

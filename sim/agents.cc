@@ -6,6 +6,7 @@
 
 #include "model/error.h"
 #include "model/random.h"
+#include "sim/cbba.h"
 #include "sim/planner.h"
 #include "sim/robot_api.h"
 #include "sim/ssi.h"
@@ -537,6 +538,7 @@ std::unique_ptr<RobotAgent> make_agent(AllocatorKind kind, const AgentConfig& co
     case AllocatorKind::Hungarian: return make_planned_agent(config);
     case AllocatorKind::UtilityIntent: return std::make_unique<UtilityIntentAgent>(config);
     case AllocatorKind::Ssi: return make_ssi_agent(config);
+    case AllocatorKind::Cbba: return make_cbba_agent(config);
   }
   throw Error("make_agent: unknown allocator");
 }

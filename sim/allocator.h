@@ -20,6 +20,7 @@ enum class AllocatorKind {
   Hungarian,    // hungarian: central optimal instantaneous assignment, re-planned on every event
   UtilityIntent,  // uf-intent: UF plus a "pursuing T" broadcast and an inertia margin (agents.cc)
   Ssi,          // ssi: sequential single-item auctions of marginal route costs (sim/ssi.h)
+  Cbba,         // cbba: consensus-based bundle algorithm, decentralised (sim/cbba.h)
 };
 // the study's four ("all" in allocator lists, the default of `dta run`); the baselines are
 // chosen by name

@@ -31,8 +31,9 @@ enum class MessageType : std::uint8_t {
   Assign,            // greedy, hungarian: planner -> one robot, pursue this task (replaces any other)
   Unassign,          // greedy, hungarian: planner -> one robot, drop your task, none for you now
   Intent,            // uf-intent: "pursuing T", robot -> every other robot, when it takes a new target
+  CbbaBids,          // cbba: a robot's winning-bid lists (winners, bids, timestamps), robot -> its neighbours
 };
-inline constexpr int kMessageTypeCount = 16;
+inline constexpr int kMessageTypeCount = 17;
 
 // names as printed in reports ("task_announce", ...), indexed by the enum value
 std::string_view to_string(MessageType type);
@@ -70,6 +71,13 @@ struct TaskInfo {
   double appear_time = 0.0;  // cycles
 };
 
+// cbba: one task's entry of a robot's winning-bid list, as a cbba_bids message carries it
+struct CbbaBid {
+  TaskInfo task;        // the full description (a receiver may not have heard of the task)
+  RobotId winner{-1};   // who the sender believes wins it; value -1: nobody
+  double bid = 0.0;     // the winning bid the sender believes (a score, SimOptions::cbba_discount)
+};
+
 struct Message {
   MessageType type = MessageType::TaskAnnounce;
   Address from;
@@ -79,6 +87,11 @@ struct Message {
   int deadline = 0;                    // CallForProposals: the cycle the auction closes
   double arrival = 0.0;                // Intent: the cycle (fractional) the sender expects to reach the task
   std::span<const TaskId> task_list;   // TaskList: the robot's plan, in the order tasks appear
+  // CbbaBids: the sender's lists, valid only while the message is delivered (copy to keep)
+  std::span<const CbbaBid> bids;       // one entry per task it knows and believes active, by id
+  std::span<const double> heard;       // heard[k]: the latest cycle of information from robot k
+                                       //   (-infinity: none), indexed by RobotId::value
+  std::span<const TaskId> done;        // the tasks it knows completed, by id
 };
 
 // a message of `type` about `task` (the other fields at their defaults)

@@ -70,6 +70,7 @@ const std::vector<NamedValue<AllocatorKind>>& allocator_kinds() {
       {AllocatorKind::Greedy, {"greedy"}, "central sequential greedy by utility on every event (sim/planner.h)"},
       {AllocatorKind::Ssi, {"ssi"}, "sequential single-item auctions, cheapest-insertion bundles (sim/ssi.h)"},
       {AllocatorKind::Hungarian, {"hungarian"}, "central optimal instantaneous assignment on every event (sim/planner.h)"},
+      {AllocatorKind::Cbba, {"cbba"}, "consensus-based bundle algorithm, decentralised bundles and consensus (sim/cbba.h)"},
   };
   return table;
 }
@@ -135,6 +136,7 @@ std::string_view to_string(MessageType type) {
     case MessageType::Assign: return "assign";
     case MessageType::Unassign: return "unassign";
     case MessageType::Intent: return "intent";
+    case MessageType::CbbaBids: return "cbba_bids";
   }
   return "?";
 }
@@ -173,6 +175,19 @@ void SimOptions::validate() const {
   }
   if (!std::isfinite(intent_margin) || intent_margin < 0.0) {
     throw Error("sim option intent_margin = " + std::to_string(intent_margin) + " must be a number >= 0");
+  }
+  if (cbba_bundle_size < 1) {
+    throw Error("sim option cbba_bundle_size = " + std::to_string(cbba_bundle_size) + " must be at least 1");
+  }
+  if (!std::isfinite(cbba_discount) || cbba_discount <= 0.0 || cbba_discount > 1.0) {
+    throw Error("sim option cbba_discount = " + std::to_string(cbba_discount) + " must be in (0, 1]");
+  }
+  if (std::isnan(comm_range) || comm_range <= 0.0) {
+    throw Error("sim option comm_range = " + std::to_string(comm_range) + " must be positive (infinity: unlimited)");
+  }
+  if (std::isnan(central_range) || central_range <= 0.0) {
+    throw Error("sim option central_range = " + std::to_string(central_range) +
+                " must be positive (infinity: unlimited)");
   }
   if (!std::isfinite(message_loss) || message_loss < 0.0 || message_loss >= 1.0) {
     throw Error("sim option message_loss = " + std::to_string(message_loss) + " must be in [0, 1)");

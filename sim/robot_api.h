@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "model/capability.h"
@@ -33,6 +34,9 @@ struct RobotSelf {
   double energy = 0.0;  // distance it may still travel
   int cycle = 0;        // the current cycle
   double speed = 1.0;   // distance per cycle (uf-intent: when it would reach a task)
+  // cbba: the working robots within communication range (SimOptions::comm_range), by id,
+  // itself excluded (neighbour discovery is assumed free); empty for the other allocators
+  std::span<const RobotId> neighbours{};
 };
 
 // The utility function with what every robot can share: an upper-bound table of the
@@ -70,6 +74,8 @@ struct AgentConfig {
   std::uint64_t seed = 0;              // RS: seed of its own random stream
   bool keep_transmitted = false;       // a task transmitted to it stays with it (no relay)
   double switch_margin = 0.0;          // uf-intent: switch target only for a utility gain above this
+  int cbba_bundle_size = 5;            // cbba: tasks a bundle holds at most (SimOptions::cbba_bundle_size)
+  double cbba_discount = 0.99;         // cbba: per-cycle discount of a task's reward (SimOptions::cbba_discount)
 };
 
 class RobotAgent {
@@ -87,6 +93,9 @@ class RobotAgent {
   virtual void decide(const RobotSelf& self, Outbox& out) = 0;
   // it spotted a task (a `generates` step): it knows it and announces it per its protocol
   virtual void generate(const TaskInfo& task, Outbox& out) = 0;
+  // cbba: robot `peer`, within communication range, failed at `cycle` (its beacon stopped);
+  // the other allocators ignore it
+  virtual void peer_failed(RobotId, int) {}
 
   // the task it pursues, and where it is
   virtual std::optional<TaskId> target() const = 0;

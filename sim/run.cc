@@ -31,6 +31,7 @@ RunResult Simulation::result() const {
   m.messages = messages_;
   m.messages_by_type = by_type_;
   m.messages_dropped = dropped_;
+  m.messages_out_of_range = out_of_range_;
   m.cycles_run = last_active_ + 1;
 
   // per completed task: reactivity, distance, utility achieved

@@ -10,6 +10,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string_view>
 #include <vector>
@@ -52,6 +53,16 @@ struct SimOptions {
   double intent_margin = 0.0;          // uf-intent: a robot switches target only when the new
                                        //   utility exceeds the current one by more than this, >= 0
   AssignmentCost hungarian_cost = AssignmentCost::NegatedUtility;  // hungarian: -U(a,t) or distance
+  int cbba_bundle_size = 5;            // cbba: L, the tasks a robot's bundle holds at most, >= 1
+  double cbba_discount = 0.99;         // cbba: lambda, a task reached at cycle tau is worth lambda^tau
+                                       //   times its reward, in (0, 1]
+  // communication range (distance units), > 0; infinity = unlimited (the study). A message
+  // between two robots is delivered only if they are within comm_range of each other; one between
+  // a robot and a central party (broadcaster, contractor, oracle, planner, auctioneer; placed at
+  // the centre of the scenario's area) only within central_range of the centre. Messages from the
+  // user (transmitted tasks) always arrive. Undelivered ones are counted apart (see Metrics).
+  double comm_range = std::numeric_limits<double>::infinity();
+  double central_range = std::numeric_limits<double>::infinity();
   // throws dta::Error naming the bad field
   void validate() const;
 };
@@ -89,6 +100,8 @@ struct Metrics {
   std::int64_t messages = 0;                      // deliveries (SPEC 6.5), dropped ones included
   std::array<std::int64_t, kMessageTypeCount> messages_by_type{};  // indexed by MessageType
   std::int64_t messages_dropped = 0;              // deliveries lost to the loss model
+  std::int64_t messages_out_of_range = 0;         // sends to a recipient out of range: neither
+                                                  //   delivered nor counted in `messages`
   int tasks_total = 0;                            // every task of the scenario, all sources
   int tasks_completed = 0;
   int cycles_run = 0;   // 1 + the last cycle in which anything happened (the world settled after)

@@ -63,9 +63,13 @@ Simulation::Simulation(const Scenario& scenario, const CapabilityData& data, All
     c.seed = derive_seed(seed, {static_cast<std::uint64_t>(r.id.value)});
     c.keep_transmitted = options_.transmitted_private;
     c.switch_margin = options_.intent_margin;
+    c.cbba_bundle_size = options_.cbba_bundle_size;
+    c.cbba_discount = options_.cbba_discount;
     agents_.push_back(make_agent(allocator, c));
   }
   present_.reserve(n_robots);
+  limited_range_ = std::isfinite(options_.comm_range) || std::isfinite(options_.central_range);
+  centre_ = Vec2{scenario.area().width / 2.0, scenario.area().height / 2.0};
   task_active_.assign(n_tasks, 0);
   task_records_.resize(n_tasks);
   for (const Task& t : scenario.tasks()) {
@@ -105,6 +109,17 @@ std::vector<PlanRobot> Simulation::Fleet::working_robots() const {
   return out;
 }
 
+std::span<const RobotId> Simulation::neighbours(RobotId robot) {
+  neighbours_.clear();
+  const RobotRun& me = robots_[idx(robot)];
+  for (RobotId id : present_) {
+    const RobotRun& r = robots_[idx(id)];
+    if (id == robot || r.failed) continue;
+    if (travel_distance(me.position, r.position) <= options_.comm_range) neighbours_.push_back(id);
+  }
+  return neighbours_;
+}
+
 RobotSelf Simulation::self(RobotId robot, int cycle) const {
   const RobotRun& r = robots_[idx(robot)];
   return RobotSelf{r.position, r.energy, cycle, r.speed};
@@ -142,8 +157,30 @@ void Simulation::Network::flush() {
   queue_.clear();
 }
 
+bool Simulation::Network::reaches(const Message& m, Party party, RobotId robot) const {
+  const Simulation& s = *sim_;
+  if (m.from.party == Party::User) return true;
+  // where one end of the message is: a robot's position, or nullopt for a central party
+  auto where = [&](Party p, RobotId r) -> std::optional<Vec2> {
+    if (p != Party::Robot) return std::nullopt;
+    if (r.value < 0 || s.idx(r) >= s.robots_.size()) return std::nullopt;
+    return s.robots_[s.idx(r)].position;
+  };
+  const std::optional<Vec2> a = where(m.from.party, m.from.robot);
+  const std::optional<Vec2> b = where(party, robot);
+  if (a && b) return travel_distance(*a, *b) <= s.options_.comm_range;
+  if (a) return travel_distance(*a, s.centre_) <= s.options_.central_range;
+  if (b) return travel_distance(*b, s.centre_) <= s.options_.central_range;
+  return true;  // between two central parties
+}
+
 void Simulation::Network::deliver_one(const Message& m, Party party, RobotId robot) {
   Simulation& s = *sim_;
+  if (s.limited_range_ && !reaches(m, party, robot)) {
+    ++s.out_of_range_;
+    s.activity_ = true;
+    return;
+  }
   ++s.messages_;
   ++s.by_type_[static_cast<std::size_t>(index_of(m.type))];
   s.activity_ = true;
@@ -223,6 +260,8 @@ void Simulation::run_event(const Event& event, int cycle) {
           if (!r.present || r.failed) return;
           r.failed = true;
           emit(cycle, TraceKind::RobotFails, body.robot, std::nullopt, r.position);
+          // the working robots within range notice (cbba voids its claims; others ignore it)
+          for (RobotId other : neighbours(body.robot)) agents_[idx(other)]->peer_failed(body.robot, cycle);
           coordinator_->robot_fails(body.robot, cycle, network_);
         } else if constexpr (std::is_same_v<T, TaskTransmitted>) {
           activate(body.task, cycle);
@@ -303,7 +342,9 @@ void Simulation::step(int cycle, std::optional<RobotId> stop_after) {
     }
 
     // (b) deciding, with the messages delivered so far
-    agent.decide(self(id, cycle), network_);
+    RobotSelf me = self(id, cycle);
+    if (allocator_ == AllocatorKind::Cbba) me.neighbours = neighbours(id);
+    agent.decide(me, network_);
     network_.flush();
     sync_target(id, cycle);
     if (stop_after && *stop_after == id) {

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "model/random.h"
@@ -69,6 +70,8 @@ class Simulation {
 
    private:
     void deliver_one(const Message& m, Party party, RobotId robot);
+    // whether the range options let the message reach the recipient
+    bool reaches(const Message& m, Party party, RobotId robot) const;
     Simulation* sim_;
     std::vector<Message> queue_;
   };
@@ -90,6 +93,8 @@ class Simulation {
   void run_event(const Event& event, int cycle);
   void activate(TaskId task, int cycle);
   void sync_target(RobotId robot, int cycle);
+  // cbba: the working robots within comm range of robot, by id, itself excluded
+  std::span<const RobotId> neighbours(RobotId robot);
   void emit(int cycle, TraceKind kind, std::optional<RobotId> robot, std::optional<TaskId> task, Vec2 position);
   TaskInfo info(TaskId task) const;
   RunResult result() const;
@@ -119,6 +124,10 @@ class Simulation {
   std::array<std::int64_t, kMessageTypeCount> by_type_{};
   std::int64_t messages_ = 0;
   std::int64_t dropped_ = 0;
+  std::int64_t out_of_range_ = 0;
+  bool limited_range_ = false;      // comm_range or central_range is finite
+  Vec2 centre_;                     // where the central parties are, for central_range
+  std::vector<RobotId> neighbours_; // scratch of neighbours()
   Rng loss_rng_;
 
   // whether anything happened in the current cycle, and the last cycle it did
