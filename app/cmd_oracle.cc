@@ -83,6 +83,8 @@ struct ModelFlags {
   std::int64_t node_limit = 500'000;
   std::int64_t mkp_node_limit = 200;
   double time_limit = 0.0;
+  int lagrangian_iterations = 300;
+  int integer_iterations = 30;
   int route_tasks = 14;
   int route_robots = 3;
 };
@@ -104,6 +106,14 @@ void add_model_flags(CLI::App* cmd, ModelFlags& f) {
                   "wall-time limit of each exact solve, seconds (0: none; results then depend on the machine)")
       ->default_val(0.0)
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--lagrangian-iterations", f.lagrangian_iterations,
+                  "exact oracle: subgradient iterations of the lagrangian bound at the root (0: surrogate bound only)")
+      ->default_val(300)
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--integer-iterations", f.integer_iterations,
+                  "exact oracle: further root iterations with 0-1 knapsacks in the lagrangian (0: none)")
+      ->default_val(30)
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--route-max-tasks", f.route_tasks, "route oracle: the most tasks it takes (<= 16)")->default_val(14);
   cmd->add_option("--route-max-robots", f.route_robots, "route oracle: the most robots it takes (<= 8)")->default_val(3);
 }
@@ -115,6 +125,8 @@ OracleOptions oracle_options(const ModelFlags& f) {
   o.model.resolution = f.resolution;
   o.exact.node_limit = f.node_limit;
   o.exact.time_limit_seconds = f.time_limit;
+  o.exact.lagrangian_iterations = f.lagrangian_iterations;
+  o.exact.integer_iterations = f.integer_iterations;
   o.exact.mkp.node_limit = f.mkp_node_limit;
   o.exact.mkp.time_limit_seconds = f.time_limit;
   o.route.max_tasks = f.route_tasks;
