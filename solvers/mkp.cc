@@ -204,8 +204,11 @@ void fill_subset_sum(const std::vector<std::int64_t>& wt, const std::vector<int>
     // large: the DP pool is every stride-th candidate (so that it spans the whole weight
     // range), as many as the budget allows for a residual of about keep + wmax; the others go
     // in greedily, heaviest first, down to a residual of about keep
-    const std::size_t pool_size = static_cast<std::size_t>(std::clamp<std::int64_t>(
-        kBudget / (keep + wmax + 1), 1, static_cast<std::int64_t>(cand.size())));
+    // (and no larger than leaves the others enough weight, about cap - keep, for the greedy)
+    const auto count = static_cast<std::int64_t>(cand.size());
+    const auto spare = static_cast<std::int64_t>(static_cast<i128>(count) * (total - cap + keep) / total);
+    const std::size_t pool_size = static_cast<std::size_t>(
+        std::clamp<std::int64_t>(std::min(kBudget / (keep + wmax + 1), spare), 1, count));
     std::vector<std::uint8_t> in_pool(cand.size(), 0);
     for (std::size_t k = 0; k < pool_size; ++k) in_pool[k * cand.size() / pool_size] = 1;
     for (std::size_t t = 0; t < cand.size(); ++t) {
