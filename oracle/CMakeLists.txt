@@ -16,8 +16,8 @@ endif()
 
 if(DTA_BUILD_TESTS)
   dta_add_test(oracle_test
-    SOURCES firstfit_test.cc models_test.cc oracles_test.cc
-    LIBS dta_oracle)
+    SOURCES firstfit_test.cc models_test.cc oracles_test.cc gap_study_test.cc
+    LIBS dta_oracle nlohmann_json::nlohmann_json)
 endif()
 
 # the bound chain against the simulator on thousands of generated scenarios (tests/oracle/)

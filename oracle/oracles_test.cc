@@ -155,6 +155,48 @@ TEST(Oracles, RouteOracleLimitIsAClearError) {
   }
 }
 
+// the exact oracle stopped by its node limit says so: status Feasible, a plan at least as good
+// as firstfit's (the search starts from it), and an upper bound at least the proven optimum
+TEST(Oracles, ExactOracleLimitIsReportedHonestly) {
+  int stopped = 0;
+  for (bool central : {false, true}) {
+    GeneratorFamily fam{CapabilityMode::Any, Capability::Bomb, central, Area{}};
+    for (int index = 0; index < 12; ++index) {
+      const ScenarioKey key{fam, 30, 3, index};
+      const Scenario s = generate_scenario(key, 19, data());
+      OracleOptions full;
+      const OracleResult best = oracle_exact(s, utility(), full);
+      ASSERT_EQ(solvers::SolveStatus::Optimal, best.status);
+      OracleOptions o;
+      o.exact.node_limit = 1;
+      o.exact.mkp.node_limit = 1;
+      o.exact.lagrangian_iterations = 0;
+      o.exact.integer_iterations = 0;
+      const OracleResult r = oracle_exact(s, utility(), o);
+      check_plan(r.plan, s);
+      ASSERT_TRUE(r.upper_bound.has_value());
+      ASSERT_GE(*r.upper_bound, best.objective) << index;
+      ASSERT_LE(r.objective, best.objective) << index;
+      // firstfit's plan, when it fits the rounded star model, is where the search started
+      const OracleResult ff = oracle_firstfit(s, utility(), o);
+      std::vector<int> a(s.tasks().size(), -1);
+      for (std::size_t j = 0; j < ff.plan.robots.size(); ++j) {
+        for (TaskId t : ff.plan.robots[j]) a[static_cast<std::size_t>(t.value)] = static_cast<int>(j);
+      }
+      if (solvers::gap_is_feasible(star_model(s, utility(), o.model), a)) {
+        ASSERT_GE(r.objective, ff.objective) << index;
+      }
+      if (r.status == solvers::SolveStatus::Feasible) {
+        ++stopped;
+      } else {
+        ASSERT_EQ(best.objective, r.objective) << index;
+      }
+    }
+  }
+  // the limit stopped a good share of them (central starts often close at the MKP root)
+  EXPECT_GE(stopped, 6);
+}
+
 // solver-side chain on generated scenarios: lp >= mkp >= route, matching >= mkp
 TEST(Bounds, ChainHoldsWithoutTheSimulator) {
   for (int index = 0; index < 60; ++index) {
