@@ -16,7 +16,8 @@
 // used (each is the profit so far plus a relaxation of the free items):
 // - surrogate: one knapsack of capacity sum_j r_j (r the residual capacities) in which item i
 //   weighs min w_ij over the allowed knapsacks it still fits; its Dantzig (LP) value.
-// - lagrangian (Martello & Toth ch. 7; Fisher, Jaikumar & Van Wassenhove 1986): relaxing
+// - lagrangian (Martello & Toth ch. 7; Fisher, Jaikumar & Van Wassenhove 1986 adjust the
+//   multipliers of the same relaxation by a multiplier-adjustment method instead): relaxing
 //   "each item at most once" with multipliers lambda_i >= 0 leaves one knapsack per knapsack,
 //   L = sum_i lambda_i + sum_j LP_j(p - lambda, w_.j, r_j), over the free items that fit some
 //   allowed knapsack. lambda by projected subgradient (Polyak steps towards the incumbent) at
@@ -26,9 +27,10 @@
 //   each knapsack's 0-1 optimum (solve_knapsack, knapsack.h) in place of its LP: Martello &
 //   Toth's relaxation of the assignment constraints, tighter by up to one item per knapsack.
 //   Other nodes use the LP form with the root's LP multipliers (still valid).
-// Both are real and rounded down (profits are integers). The incumbent starts from a greedy
-// (items by efficiency, each into the allowed knapsack where it fits with the least weight),
-// improved by repairing every lagrangian LP solution (items it took whole, then the greedy).
+// The bounds are real and rounded down (profits are integers). The incumbent is the best of
+// a greedy (items by efficiency, each into the allowed knapsack where it fits with the least
+// weight), the caller's start assignment, and every lagrangian solution of the root, LP or
+// 0-1, repaired (items taken whole, each once, then the greedy).
 // Limits: on a node or time limit the search returns status Feasible, the best solution and
 // upper_bound = the largest bound of the nodes left open (>= the optimum, <= root_bound).
 // Complexity: O((m + 1)^n) nodes in the worst case, O(n (m + log n)) per node; the root's
