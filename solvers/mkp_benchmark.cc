@@ -107,7 +107,7 @@ int run_grid(const std::string& which, int seeds, double time_limit, const GridF
   // wall seconds as the solver reports them, and process CPU seconds (steadier on a busy machine)
   std::printf("%-6s %-4s %7s %3s  %10s %10s  %10s %10s  %8s %12s\n", "class", "cap", "n", "m",
               "median_s", "max_s", "med_cpu_s", "max_cpu_s", "optimal", "max_nodes");
-  std::vector<double> all;
+  std::vector<double> all, all_cpu;
   int unproven = 0;
   for (InstanceClass cls : kClasses) {
     for (CapacityKind cap : caps) {
@@ -129,6 +129,7 @@ int run_grid(const std::string& which, int seeds, double time_limit, const GridF
             cpu.push_back(static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC);
             t.push_back(r.seconds);
             all.push_back(r.seconds);
+            all_cpu.push_back(cpu.back());
             optimal += r.status == dta::solvers::SolveStatus::Optimal ? 1 : 0;
             max_nodes = std::max(max_nodes, r.nodes);
           }
@@ -147,9 +148,14 @@ int run_grid(const std::string& which, int seeds, double time_limit, const GridF
       }
     }
   }
+  if (all.empty()) return 0;
   std::sort(all.begin(), all.end());
-  std::printf("all %zu instances: median %.5f s, max %.5f s, not proven optimal: %d\n", all.size(),
-              all[all.size() / 2], all.back(), unproven);
+  std::sort(all_cpu.begin(), all_cpu.end());
+  std::printf(
+      "all %zu instances: median %.5f s, max %.5f s (wall); median %.5f s, max %.5f s "
+      "(processor); not proven optimal: %d\n",
+      all.size(), all[all.size() / 2], all.back(), all_cpu[all_cpu.size() / 2], all_cpu.back(),
+      unproven);
   return 0;
 }
 
