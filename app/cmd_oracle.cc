@@ -587,7 +587,8 @@ void add_oracle_commands(CLI::App& root, const GlobalOptions& global) {
     cmd->add_option("--seed", a->seed, "generate: base seed; also seeds the runs")->default_val(1);
     cmd->add_option("--threads", a->threads, "worker threads (0: one per core)")->default_val(0)->check(CLI::Range(0, 4096));
     cmd->add_option("--out", a->out, "write gap.csv, gap.json and gap.md here");
-    cmd->add_option("--allocators", a->allocators, "columns: uf, rs, cnp, ks-firstfit, ks-exact, ks-route")
+    cmd->add_option("--allocators", a->allocators,
+                    "columns: any allocator of dta run (uf, rs, cnp, ...), ks-firstfit, ks-exact, ks-route")
         ->default_val("uf,rs,cnp,ks-firstfit,ks-exact,ks-route");
     cmd->add_flag("--no-lp", a->no_lp, "skip the Ipopt LP bound");
     add_model_flags(cmd, a->model);
