@@ -54,7 +54,8 @@ constexpr const char* kScript = R"JS(
   // messages: groups [cycle, type, from, to, count]; from/to a robot index, CENTRAL or MANY
   const CENTRAL = -1, MANY = -2, LIFE = D.msgLife, MAXDRAWN = D.msgMax;
   const MSG_COLOURS = ["#e6194b", "#3cb44b", "#4363d8", "#f58231", "#911eb4", "#42d4f4", "#f032e6", "#9a6324",
-                       "#469990", "#800000", "#808000", "#000075", "#a9a9a9", "#bfef45", "#ffd8b1", "#dcbeff"];
+                       "#469990", "#800000", "#808000", "#000075", "#a9a9a9", "#bfef45", "#ffd8b1", "#dcbeff",
+                       "#ffe119", "#aaffc3", "#fabed4", "#000000"];  // one per message type (20 >= kMessageTypeCount)
   const nR = D.robots.length, nT = D.tasks.length;
   function firstCap(bits) { for (let i = 0; i < 7; ++i) if (bits & (1 << i)) return i; return 0; }
   const views = D.runs.map(function (run, ri) {
@@ -245,6 +246,9 @@ constexpr const char* kScript = R"JS(
   }
 })();
 )JS";
+
+// the script's MSG_COLOURS has 20 entries
+static_assert(kMessageTypeCount <= 20, "add colours to MSG_COLOURS in the replay script");
 
 constexpr const char* kStyle = R"CSS(
 body { font: 14px sans-serif; margin: 12px; color: #222; }
