@@ -230,7 +230,9 @@ void fill_subset_sum(const std::vector<std::int64_t>& wt, const std::vector<int>
       if (w <= r) pool.push_back(cand[t]);
     }
     if (static_cast<std::int64_t>(pool.size() + 1) * (r + 1) > kBudget) {
-      pool.resize(static_cast<std::size_t>(std::max<std::int64_t>(1, kBudget / (r + 1) - 1)));
+      // shrink only (an empty pool stays empty)
+      pool.resize(std::min(pool.size(), static_cast<std::size_t>(std::max<std::int64_t>(
+                                            1, kBudget / (r + 1) - 1))));
     }
   } else {
     for (int c : cand) {
