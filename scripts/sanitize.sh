@@ -3,8 +3,9 @@
 #   build-asan/  address + undefined behaviour (-fno-sanitize-recover=all): the whole suite
 #   build-tsan/  thread sanitizer: only what the threaded tests need, then ctest -L threaded
 # Usage: scripts/sanitize.sh [asan|tsan|all (default)]
-# Every report (also one from a `dta` process that an end-to-end test runs and whose exit code
-# the test might accept) is written to build-*/sanitizer-reports/ and fails the run.
+# The whole ctest output (every test's, passing or not) goes to build-*/sanitizer.log; each
+# sanitizer report found in it fails the run. A report inside a `dta` process that an
+# end-to-end test runs ends that process (halt_on_error, abort_on_error), so the test fails too.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 which=${1:-all}
@@ -14,13 +15,14 @@ status=0
 t0=$SECONDS
 elapsed() { echo "sanitize: $1 took $((SECONDS - t0)) s"; t0=$SECONDS; }
 
-# check_reports DIR: prints the reports left in DIR, fails when there is one
+# check_reports LOG: counts the sanitizer reports in LOG, fails when there is one
 check_reports() {
+  local pattern='runtime error:|ERROR: AddressSanitizer|ERROR: LeakSanitizer|WARNING: ThreadSanitizer'
   local n
-  n=$(find "$1" -type f | wc -l)
+  n=$(grep -cE "$pattern" "$1" || true)
   echo "sanitize: $n sanitizer reports in $1"
   if [ "$n" -gt 0 ]; then
-    find "$1" -type f | head -5 | while read -r f; do echo "== $f"; head -60 "$f"; done
+    grep -E "$pattern" "$1" | sort | uniq -c | sort -rn | head -20
     status=1
   fi
 }
@@ -30,13 +32,10 @@ if [ "$which" = asan ] || [ "$which" = all ]; then
     -DDTA_BUILD_BENCHMARKS=OFF >/dev/null
   cmake --build build-asan -j "$jobs"
   elapsed "the asan build"
-  reports=$PWD/build-asan/sanitizer-reports
-  rm -rf "$reports" && mkdir -p "$reports"
-  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:log_path=$reports/asan \
-  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:log_path=$reports/ubsan \
-    ctest --test-dir build-asan --output-on-failure -j "$jobs" || status=1
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    ctest --test-dir build-asan --output-on-failure --output-log build-asan/sanitizer.log -j "$jobs" || status=1
   elapsed "the asan tests"
-  check_reports "$reports"
+  check_reports build-asan/sanitizer.log
 fi
 
 if [ "$which" = tsan ] || [ "$which" = all ]; then
@@ -45,11 +44,9 @@ if [ "$which" = tsan ] || [ "$which" = all ]; then
   # the programs of the tests labelled `threaded` (see the LABELS of tests/, sim/, tuning/)
   cmake --build build-tsan -j "$jobs" --target dta robot_api_example e2e_test sim_test harness_test tuning_test
   elapsed "the tsan build"
-  reports=$PWD/build-tsan/sanitizer-reports
-  rm -rf "$reports" && mkdir -p "$reports"
-  TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:log_path=$reports/tsan \
-    ctest --test-dir build-tsan --output-on-failure -j "$jobs" -L threaded || status=1
+  TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
+    ctest --test-dir build-tsan --output-on-failure --output-log build-tsan/sanitizer.log -j "$jobs" -L threaded || status=1
   elapsed "the tsan tests"
-  check_reports "$reports"
+  check_reports build-tsan/sanitizer.log
 fi
 exit $status
