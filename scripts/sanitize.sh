@@ -11,6 +11,9 @@ cd "$(dirname "$0")/.."
 which=${1:-all}
 bash scripts/install-deps.sh
 jobs=$(nproc)
+# -O1 with line tables only: a cold sanitizer build of -O2 -g took 1,370 s of CPU on this
+# machine, most of CI's budget; reports keep file:line
+opt="-O1 -g1"
 status=0
 t0=$SECONDS
 elapsed() { echo "sanitize: $1 took $((SECONDS - t0)) s"; t0=$SECONDS; }
@@ -28,8 +31,8 @@ check_reports() {
 }
 
 if [ "$which" = asan ] || [ "$which" = all ]; then
-  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDTA_SANITIZE=ON \
-    -DDTA_BUILD_BENCHMARKS=OFF >/dev/null
+  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=$opt" \
+    -DDTA_SANITIZE=ON -DDTA_BUILD_BENCHMARKS=OFF >/dev/null
   cmake --build build-asan -j "$jobs"
   elapsed "the asan build"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
@@ -39,8 +42,8 @@ if [ "$which" = asan ] || [ "$which" = all ]; then
 fi
 
 if [ "$which" = tsan ] || [ "$which" = all ]; then
-  cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDTA_SANITIZE_THREAD=ON \
-    -DDTA_BUILD_BENCHMARKS=OFF >/dev/null
+  cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=$opt" \
+    -DDTA_SANITIZE_THREAD=ON -DDTA_BUILD_BENCHMARKS=OFF >/dev/null
   # the programs of the tests labelled `threaded` (see the LABELS of tests/, sim/, tuning/)
   cmake --build build-tsan -j "$jobs" --target dta robot_api_example e2e_test sim_test harness_test tuning_test
   elapsed "the tsan build"
