@@ -74,25 +74,26 @@ Core build_core(const MkpInstance& in) {
   }
   // decreasing efficiency, then decreasing weight, then index (deterministic); the ratio in
   // floating point decides when it is clearly apart, the exact cross product otherwise
+  // (the key carries profit and weight so that the comparisons read no other array)
   struct Key {
     double e;
+    std::int64_t p;
+    std::int64_t w;
     int i;
   };
   std::vector<Key> keys(active.size());
   for (std::size_t q = 0; q < active.size(); ++q) {
     const int i = active[q];
-    keys[q] = {static_cast<double>(in.profits[sz(i)]) / static_cast<double>(in.weights[sz(i)]), i};
+    const std::int64_t p = in.profits[sz(i)], w = in.weights[sz(i)];
+    keys[q] = {static_cast<double>(p) / static_cast<double>(w), p, w, i};
   }
-  std::sort(keys.begin(), keys.end(), [&](const Key& ka, const Key& kb) {
+  std::sort(keys.begin(), keys.end(), [](const Key& ka, const Key& kb) {
     if (ka.e > kb.e * (1.0 + 1e-9)) return true;
     if (kb.e > ka.e * (1.0 + 1e-9)) return false;
-    const int a = ka.i, b = kb.i;
-    const std::int64_t pa = in.profits[sz(a)], wa = in.weights[sz(a)];
-    const std::int64_t pb = in.profits[sz(b)], wb = in.weights[sz(b)];
-    if (more_efficient(pa, wa, pb, wb)) return true;
-    if (more_efficient(pb, wb, pa, wa)) return false;
-    if (wa != wb) return wa > wb;
-    return a < b;
+    if (more_efficient(ka.p, ka.w, kb.p, kb.w)) return true;
+    if (more_efficient(kb.p, kb.w, ka.p, ka.w)) return false;
+    if (ka.w != kb.w) return ka.w > kb.w;
+    return ka.i < kb.i;
   });
   for (std::size_t q = 0; q < active.size(); ++q) active[q] = keys[q].i;
   c.n = static_cast<int>(active.size());
@@ -100,26 +101,27 @@ Core build_core(const MkpInstance& in) {
   c.w.resize(sz(c.n));
   c.p.resize(sz(c.n));
   c.allow.assign(sz(c.n) * sz(c.m), 0);
+  // (fitting[j]: how many items may go into j, counted in the same pass)
+  const bool unrestricted = in.allowed.empty();
+  std::vector<int> fitting(sz(c.m), 0);
   for (int k = 0; k < c.n; ++k) {
-    const int i = active[sz(k)];
-    c.w[sz(k)] = in.weights[sz(i)];
-    c.p[sz(k)] = in.profits[sz(i)];
+    const Key& key = keys[sz(k)];
+    c.w[sz(k)] = key.w;
+    c.p[sz(k)] = key.p;
+    std::uint8_t* row = c.allow.data() + sz(k) * sz(c.m);
     for (int j = 0; j < c.m; ++j) {
-      c.allow[sz(k) * sz(c.m) + sz(j)] =
-          (in.may_assign(i, j) && in.weights[sz(i)] <= in.capacities[sz(j)]) ? 1 : 0;
+      const bool ok = (unrestricted || in.allowed[sz(key.i)][sz(j)]) && key.w <= c.cap[sz(j)];
+      row[sz(j)] = ok ? 1 : 0;
+      fitting[sz(j)] += ok ? 1 : 0;
     }
   }
   // classes of knapsacks by their allowed columns; capacity does not matter for symmetry,
   // since two knapsacks with equal residual capacity and equal columns are interchangeable
   c.bin_class.assign(sz(c.m), -1);
   int classes = 0;
-  if (in.allowed.empty()) {
+  if (unrestricted) {
     // no restrictions: the items fitting j are those of weight <= c_j, nested sets, so two
     // columns are equal when they hold as many items
-    std::vector<int> fitting(sz(c.m), 0);
-    for (int k = 0; k < c.n; ++k) {
-      for (int j = 0; j < c.m; ++j) fitting[sz(j)] += c.allow[sz(k) * sz(c.m) + sz(j)];
-    }
     for (int j = 0; j < c.m; ++j) {
       if (c.bin_class[sz(j)] >= 0) continue;
       c.bin_class[sz(j)] = classes;
@@ -608,6 +610,8 @@ class Search {
   std::vector<std::uint64_t> bits_;
   std::vector<int> reach_;
   std::vector<int> sorted_;
+  std::vector<std::pair<std::int64_t, int>> wkeys_;  // (weight, item) of split_by_subset_sums
+  std::vector<int> pos_of_;                          // item -> position in sorted_ (its items)
   std::vector<int> place_;
   std::vector<std::int64_t> pres_;
   std::int64_t pack_budget_ = 0;
@@ -713,14 +717,19 @@ bool Search::split(const std::vector<int>& sel) {
 bool Search::split_by_subset_sums(const std::vector<int>& sel) {
   // fill the knapsacks one at a time by subset sum, smallest residual first, candidates
   // heaviest first
-  sorted_ = sel;
-  std::sort(sorted_.begin(), sorted_.end(), [&](int a, int b) {
-    return c_.w[sz(a)] != c_.w[sz(b)] ? c_.w[sz(a)] > c_.w[sz(b)] : a < b;
+  // (sorted on (weight, index) pairs, so that the comparisons read no other array)
+  wkeys_.resize(sel.size());
+  for (std::size_t t = 0; t < sel.size(); ++t) wkeys_[t] = {c_.w[sz(sel[t])], sel[t]};
+  std::sort(wkeys_.begin(), wkeys_.end(), [](const std::pair<std::int64_t, int>& a,
+                                             const std::pair<std::int64_t, int>& b) {
+    return a.first != b.first ? a.first > b.first : a.second < b.second;
   });
+  sorted_.resize(sel.size());
+  for (std::size_t t = 0; t < sel.size(); ++t) sorted_[t] = wkeys_[t].second;
   place_.assign(sel.size(), -1);
   pres_ = res_;
-  std::vector<int> pos_of(sz(c_.n), -1);
-  for (std::size_t t = 0; t < sorted_.size(); ++t) pos_of[sz(sorted_[t])] = static_cast<int>(t);
+  pos_of_.resize(sz(c_.n));
+  for (std::size_t t = 0; t < sorted_.size(); ++t) pos_of_[sz(sorted_[t])] = static_cast<int>(t);
   order_.resize(sz(c_.m));
   std::iota(order_.begin(), order_.end(), 0);
   std::sort(order_.begin(), order_.end(), [&](int a, int b) {
@@ -737,7 +746,7 @@ bool Search::split_by_subset_sums(const std::vector<int>& sel) {
     if (cand.empty()) continue;
     fill_subset_sum(c_.w, cand, pres_[sz(j)], chosen, reach_);
     for (int i : chosen) {
-      place_[sz(pos_of[sz(i)])] = j;
+      place_[sz(pos_of_[sz(i)])] = j;
       pres_[sz(j)] -= c_.w[sz(i)];
       ++placed;
     }
