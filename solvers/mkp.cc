@@ -778,17 +778,20 @@ std::int64_t Search::evaluate(int k) {
   red_.assign(sz(c_.m), 0);
   for (int j = 0; j < c_.m; ++j) {
     if (res_[sz(j)] == 0) continue;
-    wlist_.clear();
-    std::int64_t s = 0;
+    // (count and sum first; the weights are listed only when the subset sum is affordable)
+    std::int64_t s = 0, count = 0;
     for (int i : rem_) {
       if (may_enter(i, j) && c_.w[sz(i)] <= res_[sz(j)]) {
-        wlist_.push_back(c_.w[sz(i)]);
+        ++count;
         s += c_.w[sz(i)];
       }
     }
     std::int64_t r = std::min(s, res_[sz(j)]);
-    if (s > res_[sz(j)] &&
-        static_cast<std::int64_t>(wlist_.size()) * (res_[sz(j)] / 64 + 1) <= (1LL << 16)) {
+    if (s > res_[sz(j)] && count * (res_[sz(j)] / 64 + 1) <= (1LL << 16)) {
+      wlist_.clear();
+      for (int i : rem_) {
+        if (may_enter(i, j) && c_.w[sz(i)] <= res_[sz(j)]) wlist_.push_back(c_.w[sz(i)]);
+      }
       r = max_subset_sum(wlist_, res_[sz(j)], bits_);
     }
     red_[sz(j)] = r;
