@@ -4,10 +4,6 @@
 #include <sys/file.h>
 #include <unistd.h>
 
-#include <oneapi/tbb/global_control.h>
-#include <oneapi/tbb/parallel_for.h>
-#include <oneapi/tbb/task_arena.h>
-
 #include <algorithm>
 #include <atomic>
 #include <cerrno>
@@ -24,6 +20,7 @@
 #include "model/error.h"
 #include "model/file_io.h"
 #include "model/random.h"
+#include "sim/parallel.h"
 
 namespace dta {
 
@@ -270,41 +267,31 @@ HarnessReport run_bench(const BenchPlan& plan, const CapabilityData& data, const
   try {
     std::atomic<std::size_t> next{0};
     std::atomic<bool> failed{false};
-    const int threads = options.threads > 0 ? options.threads : tbb::info::default_concurrency();
-    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
-    tbb::task_arena arena(threads);
-    arena.execute([&] {
-      tbb::parallel_for(
-          tbb::blocked_range<int>(0, threads, 1),
-          [&](const tbb::blocked_range<int>& workers) {
-            for (int w = workers.begin(); w != workers.end(); ++w) {
-              while (!failed.load(std::memory_order_relaxed)) {
-                const std::size_t gi = next.fetch_add(1);
-                if (gi >= groups.size()) break;
-                const Group& g = groups[gi];
-                const PlannedScenario& entry = plan.scenarios[g.scenario];
-                try {
-                  const Scenario scenario = make_scenario(plan, entry, data);
-                  const std::uint64_t seed = run_seed(entry);
-                  for (std::size_t v : g.variants) {
-                    RunRow row{g.scenario * nv + v, entry.family, entry.tasks, entry.robots, entry.index, entry.seed, v,
-                               runner(scenario, v, seed)};
-                    if (row.values.size() != nm) {
-                      throw Error("bench " + meta.suite + ": the runner gave " + std::to_string(row.values.size()) +
-                                  " values for " + std::to_string(nm) + " metric columns");
-                    }
-                    write_all(fd, log_line(format_row(meta, row)), log_path);
-                    slots[row.job] = std::move(row);
-                    ran.fetch_add(1, std::memory_order_relaxed);
-                  }
-                } catch (...) {
-                  failed = true;
-                  throw;
-                }
-              }
+    run_workers(options.threads, [&](int /*worker*/) {
+      while (!failed.load(std::memory_order_relaxed)) {
+        const std::size_t gi = next.fetch_add(1);
+        if (gi >= groups.size()) break;
+        const Group& g = groups[gi];
+        const PlannedScenario& entry = plan.scenarios[g.scenario];
+        try {
+          const Scenario scenario = make_scenario(plan, entry, data);
+          const std::uint64_t seed = run_seed(entry);
+          for (std::size_t v : g.variants) {
+            RunRow row{g.scenario * nv + v, entry.family, entry.tasks, entry.robots, entry.index, entry.seed, v,
+                       runner(scenario, v, seed)};
+            if (row.values.size() != nm) {
+              throw Error("bench " + meta.suite + ": the runner gave " + std::to_string(row.values.size()) +
+                          " values for " + std::to_string(nm) + " metric columns");
             }
-          },
-          tbb::simple_partitioner());
+            write_all(fd, log_line(format_row(meta, row)), log_path);
+            slots[row.job] = std::move(row);
+            ran.fetch_add(1, std::memory_order_relaxed);
+          }
+        } catch (...) {
+          failed = true;
+          throw;
+        }
+      }
     });
   } catch (...) {
     finish_monitor();

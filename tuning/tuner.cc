@@ -3,10 +3,8 @@
 #include <fcntl.h>
 #include <unistd.h>
 
-#include <oneapi/tbb/parallel_for.h>
-#include <oneapi/tbb/task_arena.h>
-
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -23,6 +21,7 @@
 #include "model/file_io.h"
 #include "model/random.h"
 #include "sim/bench_results.h"
+#include "sim/parallel.h"
 
 namespace dta {
 
@@ -212,13 +211,14 @@ SimPoolEvaluator::SimPoolEvaluator(const CapabilityData& data, SimOptions base, 
 std::vector<std::optional<double>> SimPoolEvaluator::scores(const TunedSetting& setting,
                                                             const std::vector<PoolEntry>& pool) {
   std::vector<std::optional<double>> out(pool.size());
-  tbb::task_arena arena(threads_ > 0 ? threads_ : tbb::task_arena::automatic);
-  // one scenario per task; every result lands at its own index, so threads do not change it
-  arena.execute([&] {
-    tbb::parallel_for(std::size_t{0}, pool.size(), [&](std::size_t i) {
+  // workers take the next scenario until none is left; every result lands at its own index,
+  // so the number of threads does not change it
+  std::atomic<std::size_t> next{0};
+  run_workers(threads_, [&](int /*worker*/) {
+    for (std::size_t i; (i = next.fetch_add(1)) < pool.size();) {
       const Scenario s = generate_scenario_from_seed(pool[i].key, pool[i].scenario_seed, *data_);
       out[i] = evaluate_one(s, *data_, base_, allocator_, setting, objective_, pool[i].run_seed);
-    });
+    }
   });
   return out;
 }

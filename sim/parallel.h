@@ -1,0 +1,65 @@
+// Runs one body on a number of worker threads and waits for all of them.
+//
+// In normal builds the workers are oneTBB tasks in an arena of that many threads. Under the
+// thread sanitizer they are plain std::threads instead: Debian's libtbb is not built with
+// -fsanitize=thread, so the sanitizer cannot see its synchronisation and reports TBB's own
+// hand-offs (task nodes, the wait context, the ranges) as races. With std::thread every
+// hand-off is one it sees, so what it reports is a race of ours. The bodies and what they
+// share are the same in both builds.
+//
+// Usage:
+//   std::atomic<std::size_t> next{0};
+//   run_workers(threads, [&](int /*worker*/) {
+//     for (std::size_t i; (i = next.fetch_add(1)) < n;) out[i] = work(i);
+//   });
+// The first exception thrown by a body is rethrown once every worker has stopped.
+#pragma once
+
+#include <oneapi/tbb/global_control.h>
+#include <oneapi/tbb/parallel_for.h>
+#include <oneapi/tbb/task_arena.h>
+
+#include <cstddef>
+#include <exception>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace dta {
+
+// threads <= 0: the machine's concurrency
+template <class Body>
+void run_workers(int threads, Body&& body) {
+  const int n = threads > 0 ? threads : tbb::info::default_concurrency();
+#if defined(__SANITIZE_THREAD__)
+  std::mutex mu;
+  std::exception_ptr first;
+  std::vector<std::thread> workers;
+  workers.reserve(static_cast<std::size_t>(n));
+  for (int w = 0; w < n; ++w) {
+    workers.emplace_back([&, w] {
+      try {
+        body(w);
+      } catch (...) {
+        const std::lock_guard lock(mu);
+        if (!first) first = std::current_exception();
+      }
+    });
+  }
+  for (std::thread& t : workers) t.join();
+  if (first) std::rethrow_exception(first);
+#else
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(n));
+  tbb::task_arena arena(n);
+  arena.execute([&] {
+    tbb::parallel_for(
+        tbb::blocked_range<int>(0, n, 1),
+        [&](const tbb::blocked_range<int>& r) {
+          for (int w = r.begin(); w != r.end(); ++w) body(w);
+        },
+        tbb::simple_partitioner());
+  });
+#endif
+}
+
+}  // namespace dta
