@@ -17,43 +17,6 @@ std::string num(double v) {
   return buf;
 }
 
-// look a name up in a table; a Java package prefix ("some.package.LinearPriorityCalculator")
-// is accepted too, since the study's files may name classes fully qualified
-template <typename E>
-E lookup(const std::vector<NamedValue<E>>& table, std::string_view name, std::string_view what) {
-  auto find = [&](std::string_view n) -> const NamedValue<E>* {
-    for (const NamedValue<E>& entry : table) {
-      for (std::string_view candidate : entry.names) {
-        if (candidate == n) return &entry;
-      }
-    }
-    return nullptr;
-  };
-  const NamedValue<E>* hit = find(name);
-  if (hit == nullptr) {
-    std::size_t dot = name.rfind('.');
-    if (dot != std::string_view::npos && dot + 1 < name.size()) hit = find(name.substr(dot + 1));
-  }
-  if (hit != nullptr) return hit->value;
-  std::string valid;
-  for (const NamedValue<E>& entry : table) {
-    for (std::string_view candidate : entry.names) {
-      if (!valid.empty()) valid += ", ";
-      valid += candidate;
-    }
-  }
-  throw Error("unknown " + std::string(what) + " '" + std::string(name) + "' (valid: " + valid +
-              ")");
-}
-
-template <typename E>
-std::string_view name_of(const std::vector<NamedValue<E>>& table, E value) {
-  for (const NamedValue<E>& entry : table) {
-    if (entry.value == value) return entry.names.front();
-  }
-  return "?";
-}
-
 }  // namespace
 
 // the name tables: our name first, then the study's class name
@@ -95,16 +58,16 @@ const std::vector<NamedValue<RarityKind>>& rarity_kinds() {
 }
 
 ProximityKind parse_proximity_kind(std::string_view name) {
-  return lookup(proximity_kinds(), name, "proximity calculator");
+  return lookup_class_name(proximity_kinds(), name, "proximity calculator");
 }
 PriorityKind parse_priority_kind(std::string_view name) {
-  return lookup(priority_kinds(), name, "priority calculator");
+  return lookup_class_name(priority_kinds(), name, "priority calculator");
 }
 SuitabilityKind parse_suitability_kind(std::string_view name) {
-  return lookup(suitability_kinds(), name, "suitability calculator");
+  return lookup_class_name(suitability_kinds(), name, "suitability calculator");
 }
 RarityKind parse_rarity_kind(std::string_view name) {
-  return lookup(rarity_kinds(), name, "rarity calculator");
+  return lookup_class_name(rarity_kinds(), name, "rarity calculator");
 }
 
 std::string_view to_string(ProximityKind k) { return name_of(proximity_kinds(), k); }

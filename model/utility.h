@@ -12,6 +12,7 @@
 #include "model/capability.h"
 #include "model/capability_data.h"
 #include "model/ids.h"
+#include "model/names.h"
 
 namespace dta {
 
@@ -21,13 +22,6 @@ enum class PriorityKind { Linear };             // LinearPriorityCalculator: P(p
 enum class SuitabilityKind { Simple };          // SimpleSuitabilityCalculator
 enum class RarityKind { Simple };               // SimpleRarityCalculator
 
-// One entry of a name table: the value, its names (ours first, then the study's), what it does.
-template <typename E>
-struct NamedValue {
-  E value;
-  std::vector<std::string_view> names;
-  std::string_view description;
-};
 const std::vector<NamedValue<ProximityKind>>& proximity_kinds();
 const std::vector<NamedValue<PriorityKind>>& priority_kinds();
 const std::vector<NamedValue<SuitabilityKind>>& suitability_kinds();

@@ -31,24 +31,9 @@ const std::vector<NamedValue<ProfitKind>>& profit_kinds() {
   return table;
 }
 
-ProfitKind parse_profit_kind(std::string_view name) {
-  std::string names;
-  for (const auto& e : profit_kinds()) {
-    for (std::string_view n : e.names) {
-      if (n == name) return e.value;
-      if (!names.empty()) names += '|';
-      names.append(n);
-    }
-  }
-  throw Error("unknown profit '" + std::string(name) + "' (expected " + names + ")");
-}
+ProfitKind parse_profit_kind(std::string_view name) { return lookup_name(profit_kinds(), name, "profit"); }
 
-std::string_view to_string(ProfitKind kind) {
-  for (const auto& e : profit_kinds()) {
-    if (e.value == kind) return e.names.front();
-  }
-  return "?";
-}
+std::string_view to_string(ProfitKind kind) { return name_of(profit_kinds(), kind); }
 
 std::int64_t task_profit(ProfitKind kind, int priority) {
   if (kind == ProfitKind::Count) return 1;

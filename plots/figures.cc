@@ -143,23 +143,9 @@ const std::vector<NamedValue<PlotInput>>& plot_inputs() {
   return v;
 }
 
-PlotInput parse_plot_input(std::string_view name) {
-  std::string known;
-  for (const auto& k : plot_inputs()) {
-    for (std::string_view n : k.names) {
-      if (n == name) return k.value;
-      known += (known.empty() ? "" : ", ") + std::string(n);
-    }
-  }
-  throw Error("unknown plot input kind '" + std::string(name) + "' (known: " + known + ")");
-}
+PlotInput parse_plot_input(std::string_view name) { return lookup_name(plot_inputs(), name, "plot input kind"); }
 
-std::string_view to_string(PlotInput input) {
-  for (const auto& k : plot_inputs()) {
-    if (k.value == input) return k.names.front();
-  }
-  return "bench";
-}
+std::string_view to_string(PlotInput input) { return name_of(plot_inputs(), input); }
 
 PlotInput detect_plot_input(const std::string& path) {
   std::error_code ec;

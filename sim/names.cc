@@ -11,46 +11,6 @@ namespace dta {
 
 namespace {
 
-template <typename E>
-std::string valid_names(const std::vector<NamedValue<E>>& table) {
-  std::string valid;
-  for (const NamedValue<E>& entry : table) {
-    for (std::string_view n : entry.names) {
-      if (!valid.empty()) valid += ", ";
-      valid += n;
-    }
-  }
-  return valid;
-}
-
-template <typename E>
-E lookup(const std::vector<NamedValue<E>>& table, std::string_view name, std::string_view what) {
-  for (const NamedValue<E>& entry : table) {
-    for (std::string_view n : entry.names) {
-      if (n == name) return entry.value;
-    }
-  }
-  // the study's files may name a class with its Java package
-  const std::size_t dot = name.rfind('.');
-  if (dot != std::string_view::npos && dot + 1 < name.size()) {
-    const std::string_view last = name.substr(dot + 1);
-    for (const NamedValue<E>& entry : table) {
-      for (std::string_view n : entry.names) {
-        if (n == last) return entry.value;
-      }
-    }
-  }
-  throw Error("unknown " + std::string(what) + " '" + std::string(name) + "' (valid: " + valid_names(table) + ")");
-}
-
-template <typename E>
-std::string_view first_name(const std::vector<NamedValue<E>>& table, E value) {
-  for (const NamedValue<E>& entry : table) {
-    if (entry.value == value) return entry.names.front();
-  }
-  return "?";
-}
-
 std::string trim(std::string_view s) {
   std::size_t b = 0, e = s.size();
   while (b < e && (s[b] == ' ' || s[b] == '\t')) ++b;
@@ -75,7 +35,7 @@ const std::vector<NamedValue<AllocatorKind>>& allocator_kinds() {
   return table;
 }
 
-AllocatorKind parse_allocator(std::string_view name) { return lookup(allocator_kinds(), name, "allocator"); }
+AllocatorKind parse_allocator(std::string_view name) { return lookup_class_name(allocator_kinds(), name, "allocator"); }
 
 std::vector<AllocatorKind> parse_allocator_list(std::string_view list) {
   std::vector<AllocatorKind> out;
@@ -95,7 +55,7 @@ std::vector<AllocatorKind> parse_allocator_list(std::string_view list) {
   return out;
 }
 
-std::string_view to_string(AllocatorKind kind) { return first_name(allocator_kinds(), kind); }
+std::string_view to_string(AllocatorKind kind) { return name_of(allocator_kinds(), kind); }
 
 const std::vector<NamedValue<OracleKind>>& oracle_kinds() {
   static const std::vector<NamedValue<OracleKind>> table = {
@@ -105,8 +65,8 @@ const std::vector<NamedValue<OracleKind>>& oracle_kinds() {
   };
   return table;
 }
-OracleKind parse_oracle(std::string_view name) { return lookup(oracle_kinds(), name, "oracle"); }
-std::string_view to_string(OracleKind kind) { return first_name(oracle_kinds(), kind); }
+OracleKind parse_oracle(std::string_view name) { return lookup_class_name(oracle_kinds(), name, "oracle"); }
+std::string_view to_string(OracleKind kind) { return name_of(oracle_kinds(), kind); }
 
 const std::vector<NamedValue<AssignmentCost>>& assignment_costs() {
   static const std::vector<NamedValue<AssignmentCost>> table = {
@@ -115,8 +75,8 @@ const std::vector<NamedValue<AssignmentCost>>& assignment_costs() {
   };
   return table;
 }
-AssignmentCost parse_assignment_cost(std::string_view name) { return lookup(assignment_costs(), name, "assignment cost"); }
-std::string_view to_string(AssignmentCost cost) { return first_name(assignment_costs(), cost); }
+AssignmentCost parse_assignment_cost(std::string_view name) { return lookup_class_name(assignment_costs(), name, "assignment cost"); }
+std::string_view to_string(AssignmentCost cost) { return name_of(assignment_costs(), cost); }
 
 std::string_view to_string(MessageType type) {
   switch (type) {

@@ -47,16 +47,22 @@ TEST(CommRange, RobotBeyondTheBroadcasterDoesNotHearTheAnnouncement) {
   EXPECT_DOUBLE_EQ(u.robots[1].distance_moved, 20.0);
 }
 
+// R0 at x = 100 and R1 at x = 300 (y = 100, speed 1), one task at x = 190: R0 arrives at 90,
+// R1 at 110; the two are 200 apart
+Scenario two_robots_one_task_between() {
+  ScenarioBuilder b;
+  b.robot(0.0, {100, 100}, kBomb, 1.0);
+  b.robot(0.0, {300, 100}, kBomb, 1.0);
+  b.task(0.0, {190, 100}, 1, kBomb);
+  return b.build();
+}
+
 // uf-intent, R0 at x = 100 and R1 at x = 300 (y = 100), the task at x = 190: R0 would arrive at
 // 90, R1 at 110. Unlimited: R1 hears R0's intent in cycle 0 and gives way. comm_range 150: the
 // two are 200 apart, neither intent arrives (2 out of range), both chase the task; R0 completes
 // at cycle 90, when R1 (at x = 210, 20 away) is in range and hears the completion.
 TEST(CommRange, IntentNotHeardOutOfRange) {
-  ScenarioBuilder b;
-  b.robot(0.0, {100, 100}, kBomb, 1.0);
-  b.robot(0.0, {300, 100}, kBomb, 1.0);
-  b.task(0.0, {190, 100}, 1, kBomb);
-  const Scenario s = b.build();
+  const Scenario s = two_robots_one_task_between();
   const RunResult u = run(s, data(), AllocatorKind::UtilityIntent, SimOptions{}, 1);
   EXPECT_EQ(count(u.metrics, MessageType::Intent), 1);
   EXPECT_DOUBLE_EQ(u.robots[1].distance_moved, 0.0);
@@ -79,11 +85,7 @@ TEST(CommRange, IntentNotHeardOutOfRange) {
 // (at 125, R1 still at 275) finds a newcomer and sends, R1 hears it, loses the task and sends
 // (both delivered). R1 moved 25 (cycles 0..24). R0 completes at 90 and tells R1 (85 away).
 TEST(CommRange, CbbaClaimNotHeardUntilInRange) {
-  ScenarioBuilder b;
-  b.robot(0.0, {100, 100}, kBomb, 1.0);
-  b.robot(0.0, {300, 100}, kBomb, 1.0);
-  b.task(0.0, {190, 100}, 1, kBomb);
-  const Scenario s = b.build();
+  const Scenario s = two_robots_one_task_between();
   const RunResult u = run(s, data(), AllocatorKind::Cbba, SimOptions{}, 1);
   EXPECT_EQ(count(u.metrics, MessageType::CbbaBids), 2);
   EXPECT_DOUBLE_EQ(u.robots[1].distance_moved, 0.0);

@@ -69,19 +69,14 @@ const std::vector<NamedValue<TunedParam>>& tuned_params() {
 }
 
 TunedParam parse_tuned_param(std::string_view name) {
-  std::string valid;
-  for (const auto& e : tuned_params()) {
-    for (std::string_view n : e.names) {
-      if (n == name) return e.value;
-    }
-    valid += (valid.empty() ? "" : ", ") + std::string(e.names.front());
+  try {
+    return lookup_name(tuned_params(), name, "parameter", "or 'weights'");
+  } catch (const Error& e) {
+    throw Error(std::string("tuning: ") + e.what());
   }
-  throw Error("tuning: unknown parameter '" + std::string(name) + "' (valid: " + valid + ", or 'weights')");
 }
 
-std::string_view to_string(TunedParam p) {
-  return tuned_params()[static_cast<std::size_t>(p)].names.front();
-}
+std::string_view to_string(TunedParam p) { return name_of(tuned_params(), p); }
 
 std::vector<double> stick_breaking(const std::vector<double>& z, double mass, double floor) {
   const std::size_t k = z.size() + 1;

@@ -26,18 +26,9 @@ const std::vector<NamedValue<Algorithm>>& algorithms() {
   return table;
 }
 
-Algorithm parse_algorithm(std::string_view name) {
-  std::string valid;
-  for (const auto& e : algorithms()) {
-    for (std::string_view n : e.names) {
-      if (n == name) return e.value;
-    }
-    valid += (valid.empty() ? "" : ", ") + std::string(e.names.front());
-  }
-  throw Error("unknown algorithm '" + std::string(name) + "' (valid: " + valid + ")");
-}
+Algorithm parse_algorithm(std::string_view name) { return lookup_name(algorithms(), name, "algorithm"); }
 
-std::string_view to_string(Algorithm a) { return algorithms()[static_cast<std::size_t>(a)].names.front(); }
+std::string_view to_string(Algorithm a) { return name_of(algorithms(), a); }
 
 bool is_local(Algorithm a) {
   return a == Algorithm::Bobyqa || a == Algorithm::Sbplx || a == Algorithm::Cobyla || a == Algorithm::NelderMead;

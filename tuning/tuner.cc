@@ -41,15 +41,14 @@ const std::vector<NamedValue<TuneMetric>>& tune_metrics() {
 }
 
 TuneMetric parse_tune_metric(std::string_view name) {
-  std::string valid;
-  for (const auto& e : tune_metrics()) {
-    if (e.names.front() == name) return e.value;
-    valid += (valid.empty() ? "" : ", ") + std::string(e.names.front());
+  try {
+    return lookup_name(tune_metrics(), name, "metric");
+  } catch (const Error& e) {
+    throw Error(std::string("--objective: ") + e.what());
   }
-  throw Error("--objective: unknown metric '" + std::string(name) + "' (valid: " + valid + ")");
 }
 
-std::string_view to_string(TuneMetric m) { return tune_metrics()[static_cast<std::size_t>(m)].names.front(); }
+std::string_view to_string(TuneMetric m) { return name_of(tune_metrics(), m); }
 
 bool maximized(TuneMetric m) {
   return m == TuneMetric::PctComplete || m == TuneMetric::UtilityAchieved || m == TuneMetric::Fairness;

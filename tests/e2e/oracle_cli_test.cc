@@ -47,7 +47,7 @@ TEST(OracleCli, BadInputIsAClearError) {
   EXPECT_TRUE(has(r.err, "firstfit")) << r.err;
   r = run_dta({"oracle", kOracleFiles + "chain.txt", "--profit", "value"});
   EXPECT_NE(0, r.exit_code);
-  EXPECT_TRUE(has(r.err, "count|priority")) << r.err;
+  EXPECT_TRUE(has(r.err, "unknown profit 'value' (valid: count, priority)")) << r.err;
   // beyond the route limit
   r = run_dta({"oracle", kOracleFiles + "chain.txt", "--oracle", "route", "--route-max-tasks", "1"});
   EXPECT_EQ(1, r.exit_code);
