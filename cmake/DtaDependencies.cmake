@@ -32,6 +32,12 @@ if(NOT IPOPT_FOUND)
   dta_missing("Ipopt (pkg-config ipopt)" "coinor-libipopt-dev")
 endif()
 
+# Clp: the simplex under the multiple knapsack's column generation (solvers/mkp_dw)
+pkg_check_modules(CLP QUIET IMPORTED_TARGET clp)
+if(NOT CLP_FOUND)
+  dta_missing("Clp (pkg-config clp)" "coinor-libclp-dev")
+endif()
+
 # SuiteSparse 5.12 ships no CMake config: find CSparse by header and library.
 find_path(CXSPARSE_INCLUDE_DIR cs.h PATH_SUFFIXES suitesparse)
 find_library(CXSPARSE_LIBRARY cxsparse)

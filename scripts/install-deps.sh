@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev          # Eigen 3.4
   libnlopt-cxx-dev       # NLopt 2.7, C++ API
   coinor-libipopt-dev    # Ipopt 3.11 (pkg-config ipopt)
+  coinor-libclp-dev      # Clp 1.17: the simplex of the multiple knapsack's column generation
   libsuitesparse-dev     # SuiteSparse 5.12 (CSparse maximum transversal)
   libcli11-dev           # CLI11 2.1
   libgtest-dev libgmock-dev

@@ -9,14 +9,16 @@ add_library(dta_solvers STATIC
   lp_bound.cc
   assignment_io.cc
   mkp.cc
+  mkp_dw.cc
   gap.cc
   route_dp.cc
 )
 target_include_directories(dta_solvers PUBLIC ${PROJECT_SOURCE_DIR})
 # model: file reading and errors only (solvers know nothing of robots)
 target_link_libraries(dta_solvers PUBLIC dta_model PRIVATE dta_build_flags)
-# matching: Eigen sparse matrices in the interface, CSparse underneath; LP bounds: Ipopt
-target_link_libraries(dta_solvers PUBLIC Eigen3::Eigen PRIVATE dta::cxsparse PkgConfig::IPOPT)
+# matching: Eigen sparse matrices in the interface, CSparse underneath; LP bounds: Ipopt;
+# the multiple knapsack's column generation: Clp
+target_link_libraries(dta_solvers PUBLIC Eigen3::Eigen PRIVATE dta::cxsparse PkgConfig::IPOPT PkgConfig::CLP)
 
 # linear assignment, matching and LP bounds (one test program for the four)
 if(DTA_BUILD_TESTS)

@@ -1,5 +1,6 @@
 // 0-1 multiple knapsack: reduction, bounds, heuristics, branch and bound, subset DP.
 #include "solvers/mkp.h"
+#include "solvers/mkp_dw.h"
 
 #include <algorithm>
 #include <chrono>
@@ -846,6 +847,11 @@ class Search {
   bool may_enter(int i, int j) const { return c_.allowed(i, j) && kpos_[sz(j)] >= from_[sz(i)]; }
   void consider(const std::vector<int>& bin, std::int64_t value);
   bool limit_hit();
+  // the Dantzig-Wolfe bound of the node by column generation (mkp_dw.h), relative to value_;
+  // the packing of its columns may improve the incumbent; sets dw_lam_ (scaled by lr_scale_)
+  std::int64_t dantzig_wolfe();
+  std::vector<std::int64_t> dw_lam_;  // multipliers of the root's column generation (or empty)
+  bool dw_converged_ = false;         // that column generation converged
 
   const Core& c_;
   const MkpOptions& opt_;
@@ -1163,6 +1169,13 @@ std::int64_t Search::evaluate(int k) {
     consider(bin, v);
     if (bound <= best_value) return bound;
   }
+  // the Dantzig-Wolfe bound at the root of the knapsack search (its multipliers start the
+  // lagrangian of every node below)
+  if (knapsacks_mode_ && nodes <= 1 && lr_enabled_ && opt_.dw_root_rounds > 0 &&
+      static_cast<int>(rem_.size()) <= opt_.lagrangian_max_items) {
+    bound = std::min(bound, value_ + dantzig_wolfe());
+    if (bound <= best_value) return bound;
+  }
   // the fill-count bound (knapsack search only; dropped when 64 tries gained nothing)
   if (knapsacks_mode_ && opt_.count_bound && cb_useful_) {
     cb_cand_.resize(sz(c_.m));
@@ -1190,7 +1203,9 @@ std::int64_t Search::evaluate(int k) {
   // the lagrangian bound, from the multipliers of the parent node (or the Dantzig ones)
   if (lr_enabled_ && static_cast<int>(rem_.size()) <= opt_.lagrangian_max_items) {
     const bool root = parent_lam_ == nullptr || parent_lam_->empty();
-    if (root) {
+    if (root && !dw_lam_.empty()) {
+      lam_ = dw_lam_;
+    } else if (root) {
       // lambda_i = p_i - e w_i above the critical efficiency e = p_b / w_b of the break item
       lam_.assign(sz(c_.n), 0);
       std::int64_t ws = 0;
@@ -1213,8 +1228,10 @@ std::int64_t Search::evaluate(int k) {
     } else {
       lam_ = *parent_lam_;
     }
-    const int iterations =
-        root && nodes <= 1 ? opt_.lagrangian_root_iterations : opt_.lagrangian_node_iterations;
+    // (after a converged column generation the root's multipliers are already the best ones)
+    const int iterations = !(root && nodes <= 1) ? opt_.lagrangian_node_iterations
+                           : dw_converged_       ? 1
+                                                 : opt_.lagrangian_root_iterations;
     const std::int64_t lr =
         lagrangian(iterations, best_value - value_, root && nodes <= 1 ? kInf : bound - value_);
     bound = std::min(bound, value_ + lr);
@@ -1337,6 +1354,52 @@ std::int64_t Search::lagrangian(int iterations, std::int64_t target, std::int64_
     lr_ub_s_ = best_ub;
   }
   return best_ub / S;
+}
+
+std::int64_t Search::dantzig_wolfe() {
+  // the node as an instance of its own: the items of rem_, the residual capacities
+  MkpInstance sub;
+  const int q = static_cast<int>(rem_.size());
+  sub.capacities = res_;
+  sub.allowed.assign(sz(q), std::vector<bool>(sz(c_.m), false));
+  for (int t = 0; t < q; ++t) {
+    const int i = rem_[sz(t)];
+    sub.profits.push_back(c_.p[sz(i)]);
+    sub.weights.push_back(c_.w[sz(i)]);
+    for (int j = 0; j < c_.m; ++j) sub.allowed[sz(t)][sz(j)] = may_enter(i, j) && c_.w[sz(i)] <= res_[sz(j)];
+  }
+  // the incumbent's packing of these items starts the master when it fits the node
+  std::vector<std::vector<int>> start(1, std::vector<int>(sz(q), -1));
+  for (int t = 0; t < q; ++t) start[0][sz(t)] = best_bin.empty() ? -1 : best_bin[sz(rem_[sz(t)])];
+  if (!mkp_is_feasible(sub, start[0])) start.clear();
+  DwOptions o;
+  o.max_rounds = opt_.dw_root_rounds;
+  o.target = best_value - value_;
+  if (opt_.time_limit_seconds > 0) {
+    o.time_limit_seconds = std::max(1e-3, opt_.time_limit_seconds - seconds_since(start_));
+  }
+  const DwResult dw = mkp_dw_bound(sub, start, o);
+  dw_converged_ = dw.converged;
+  dw_lam_.assign(sz(c_.n), 0);
+  for (int t = 0; t < q; ++t) {
+    const i128 l = static_cast<i128>(dw.multipliers[sz(t)]) * lr_scale_ / dw.scale;
+    dw_lam_[sz(rem_[sz(t)])] = static_cast<std::int64_t>(l);
+  }
+  // the columns packed into a solution, the capacity they leave filled greedily
+  const std::vector<int> a = mkp_pack_columns(sub, dw, 200'000);
+  std::vector<int> bin = bin_;
+  std::vector<std::int64_t> r = res_;
+  std::int64_t v = value_;
+  for (int t = 0; t < q; ++t) {
+    const int j = a[sz(t)];
+    if (j < 0) continue;
+    bin[sz(rem_[sz(t)])] = j;
+    r[sz(j)] -= c_.w[sz(rem_[sz(t)])];
+    v += c_.p[sz(rem_[sz(t)])];
+  }
+  v += greedy_fill(c_, bin, r, rem_);
+  consider(bin, v);
+  return dw.bound;
 }
 
 void Search::run() {
@@ -2022,6 +2085,9 @@ void MkpOptions::validate() const {
   if (lagrangian_max_items < 0) {
     throw Error("MkpOptions.lagrangian_max_items must be >= 0, got " +
                 std::to_string(lagrangian_max_items));
+  }
+  if (dw_root_rounds < 0) {
+    throw Error("MkpOptions.dw_root_rounds must be >= 0, got " + std::to_string(dw_root_rounds));
   }
 }
 

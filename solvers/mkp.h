@@ -122,6 +122,10 @@ struct MkpOptions {
   int lagrangian_root_iterations = 150;
   int lagrangian_node_iterations = 10;
   int lagrangian_max_items = 400;
+  // column generation rounds at the root of the knapsack search (mkp_dw.h; 0: off): the
+  // Dantzig-Wolfe bound, its columns packed into an incumbent, and its multipliers as the start
+  // of every node's lagrangian (needs the lagrangian on, and at most lagrangian_max_items items)
+  int dw_root_rounds = 100;
   // throws dta::Error naming the bad field (negative or NaN limits)
   void validate() const;
 };
