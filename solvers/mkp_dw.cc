@@ -19,6 +19,7 @@ namespace dta::solvers {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+__extension__ typedef __int128 i128;
 
 std::size_t sz(int i) { return static_cast<std::size_t>(i); }
 
@@ -199,9 +200,11 @@ DwResult mkp_dw_bound(const MkpInstance& in, const std::vector<std::vector<int>>
     return added;
   };
   std::vector<double> pi(sz(n), 0.0), mu(sz(m), 0.0);
-  // the fillings of round 0 are the first columns priced in (no duals yet)
+  // the fillings of round 0 are the first columns priced in (no duals yet); with none (no item
+  // of positive profit fits a knapsack it may go into) the bound L(0) = 0 is final
   price_in(pi, mu);
-  while (r.rounds < options.max_rounds && best_ub / S > options.target) {
+  if (r.columns.empty()) r.converged = true;
+  while (!r.converged && r.rounds < options.max_rounds && best_ub / S > options.target) {
     if (options.time_limit_seconds > 0 &&
         std::chrono::duration<double>(Clock::now() - t0).count() >= options.time_limit_seconds) {
       break;
@@ -223,8 +226,15 @@ DwResult mkp_dw_bound(const MkpInstance& in, const std::vector<std::vector<int>>
       r.converged = true;
       break;
     }
+    // the master value is at most the Dantzig-Wolfe bound: once the bound is its floor, no
+    // round can lower the (integer) bound any more
+    if (best_ub / S <= static_cast<std::int64_t>(std::floor(r.lp_value))) {
+      r.attained = true;
+      break;
+    }
   }
   r.bound = best_ub / S;
+  r.scaled_value = best_ub;
   r.x.resize(r.columns.size());
   if (r.rounds > 0) {
     for (std::size_t c = 0; c < r.columns.size(); ++c) r.x[c] = master.x(static_cast<int>(c));
@@ -232,12 +242,101 @@ DwResult mkp_dw_bound(const MkpInstance& in, const std::vector<std::vector<int>>
   return r;
 }
 
+std::vector<std::vector<bool>> mkp_dw_fixing(const MkpInstance& in, const DwResult& dw,
+                                             std::int64_t target, std::int64_t cell_budget) {
+  const int n = in.items();
+  const int m = in.knapsacks();
+  std::vector<std::vector<bool>> allowed(sz(n), std::vector<bool>(sz(m), false));
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < m; ++j) allowed[sz(i)][sz(j)] = fits(in, i, j);
+  }
+  if (dw.multipliers.size() != sz(n)) return allowed;
+  const std::int64_t S = dw.scale;
+  const std::vector<std::int64_t>& lam = dw.multipliers;
+  std::vector<std::int64_t> rp(sz(n));
+  for (int i = 0; i < n; ++i) rp[sz(i)] = S * in.profits[sz(i)] - lam[sz(i)];
+  // L(lambda) recomputed from the same DPs (it is dw.scaled_value when dw came from mkp_dw_bound)
+  std::vector<std::int64_t> best(sz(m), 0);
+  std::vector<std::int64_t> back;  // back[t * (c_j + 1) + c]: positive items t.. within c
+  std::vector<std::int64_t> fwd, nxt;
+  std::vector<int> pos;  // the items of positive reduced profit that fit j
+  std::vector<std::vector<std::int64_t>> shortfall(sz(m));  // per knapsack, per item (or -1: not computed)
+  for (int j = 0; j < m; ++j) {
+    const std::int64_t cap = in.capacities[sz(j)];
+    pos.clear();
+    for (int i = 0; i < n; ++i) {
+      if (fits(in, i, j) && rp[sz(i)] > 0) pos.push_back(i);
+    }
+    const std::int64_t cells = (static_cast<std::int64_t>(pos.size()) + 1) * (cap + 1);
+    if (cells > cell_budget) {
+      best[sz(j)] = -1;  // not known: this knapsack keeps every pair
+      continue;
+    }
+    const std::size_t P = pos.size();
+    const std::size_t C = static_cast<std::size_t>(cap) + 1;
+    back.resize((P + 1) * C);
+    std::fill(back.begin() + static_cast<std::ptrdiff_t>(P * C), back.begin() + static_cast<std::ptrdiff_t>((P + 1) * C), 0);
+    for (std::size_t t = P; t-- > 0;) {
+      const std::size_t wt = static_cast<std::size_t>(in.weights[sz(pos[t])]);
+      const std::int64_t* below = &back[(t + 1) * C];
+      std::int64_t* row = &back[t * C];
+      for (std::size_t c = 0; c < C; ++c) {
+        row[c] = c >= wt ? std::max(below[c], below[c - wt] + rp[sz(pos[t])]) : below[c];
+      }
+    }
+    best[sz(j)] = back[C - 1];
+    // with item i forced in: r_i + the best of the others within cap - w_i
+    std::vector<std::int64_t>& sf = shortfall[sz(j)];
+    sf.assign(sz(n), -1);
+    fwd.assign(C, 0);
+    for (std::size_t t = 0; t <= P; ++t) {
+      // the items of non-positive reduced profit see every positive item (fwd after the last)
+      if (t == P) {
+        for (int i = 0; i < n; ++i) {
+          if (!fits(in, i, j) || rp[sz(i)] > 0) continue;
+          const std::int64_t rest = fwd[static_cast<std::size_t>(cap - in.weights[sz(i)])];
+          sf[sz(i)] = best[sz(j)] - (rp[sz(i)] + rest);
+        }
+        break;
+      }
+      const int i = pos[t];
+      const std::int64_t left = cap - in.weights[sz(i)];
+      std::int64_t rest = 0;
+      for (std::int64_t c = 0; c <= left; ++c) {
+        rest = std::max(rest, fwd[static_cast<std::size_t>(c)] + back[(t + 1) * C + static_cast<std::size_t>(left - c)]);
+      }
+      sf[sz(i)] = best[sz(j)] - (rp[sz(i)] + rest);
+      // fwd over items ..t
+      nxt = fwd;
+      const std::int64_t wt = in.weights[sz(i)];
+      for (std::size_t c = static_cast<std::size_t>(wt); c < C; ++c) {
+        nxt[c] = std::max(nxt[c], fwd[c - static_cast<std::size_t>(wt)] + rp[sz(i)]);
+      }
+      fwd.swap(nxt);
+    }
+  }
+  // a knapsack of unknown best filling leaves the lagrangian value unknown: fix nothing
+  std::int64_t L = std::accumulate(lam.begin(), lam.end(), std::int64_t{0});
+  for (int j = 0; j < m; ++j) {
+    if (best[sz(j)] < 0) return allowed;
+    L += best[sz(j)];
+  }
+  const i128 slack = static_cast<i128>(L) - static_cast<i128>(S) * (static_cast<i128>(target) + 1);
+  for (int j = 0; j < m; ++j) {
+    for (int i = 0; i < n; ++i) {
+      if (allowed[sz(i)][sz(j)] && static_cast<i128>(shortfall[sz(j)][sz(i)]) > slack) allowed[sz(i)][sz(j)] = false;
+    }
+  }
+  return allowed;
+}
+
 std::vector<int> mkp_pack_columns(const MkpInstance& in, const DwResult& dw,
                                   std::int64_t node_limit) {
   const int n = in.items();
   const int m = in.knapsacks();
   std::vector<int> best(sz(n), -1);
-  // distinct item sets, best master value first
+  const std::size_t words = (sz(n) + 63) / 64;
+  // distinct item sets (as bit sets), best master value first
   std::vector<int> order(dw.columns.size());
   std::iota(order.begin(), order.end(), 0);
   auto xval = [&](int c) { return sz(c) < dw.x.size() ? dw.x[sz(c)] : 0.0; };
@@ -254,53 +353,65 @@ std::vector<int> mkp_pack_columns(const MkpInstance& in, const DwResult& dw,
     for (int d : distinct) seen = seen || dw.columns[sz(d)].items == dw.columns[sz(c)].items;
     if (!seen) distinct.push_back(c);
   }
-  // knapsacks largest first, each with the columns it can take
+  std::vector<std::uint64_t> bits(distinct.size() * words, 0);
+  for (std::size_t d = 0; d < distinct.size(); ++d) {
+    for (int i : dw.columns[sz(distinct[d])].items) bits[d * words + sz(i) / 64] |= std::uint64_t{1} << (i % 64);
+  }
+  // knapsacks largest first, each with the columns (positions in distinct) it can take
   std::vector<int> kord(sz(m));
   std::iota(kord.begin(), kord.end(), 0);
   std::stable_sort(kord.begin(), kord.end(),
                    [&](int a, int b) { return in.capacities[sz(a)] > in.capacities[sz(b)]; });
-  std::vector<std::vector<int>> cand(sz(m));
-  std::vector<std::int64_t> suffix(sz(m) + 1, 0);  // sum of the best candidates from depth d on
-  for (int d = m - 1; d >= 0; --d) {
+  std::vector<std::vector<std::size_t>> cand(sz(m));
+  for (int d = 0; d < m; ++d) {
     const int j = kord[sz(d)];
-    std::int64_t top = 0;
-    for (int c : distinct) {
-      const DwColumn& col = dw.columns[sz(c)];
+    for (std::size_t t = 0; t < distinct.size(); ++t) {
+      const DwColumn& col = dw.columns[sz(distinct[t])];
       if (col.weight > in.capacities[sz(j)]) continue;
       bool ok = true;
       for (int i : col.items) ok = ok && in.may_assign(i, j);
-      if (!ok) continue;
-      cand[sz(d)].push_back(c);
-      top = std::max(top, col.profit);
+      if (ok) cand[sz(d)].push_back(t);
     }
-    suffix[sz(d)] = suffix[sz(d) + 1] + top;
   }
-  std::vector<char> used(sz(n), 0);
-  std::vector<int> pick(sz(m), -1);  // per depth the column taken, -1 none
+  std::vector<std::uint64_t> used(words, 0);
+  auto disjoint = [&](std::size_t t) {
+    for (std::size_t k = 0; k < words; ++k) {
+      if (bits[t * words + k] & used[k]) return false;
+    }
+    return true;
+  };
+  std::vector<std::size_t> pick(sz(m), distinct.size());  // per depth the column taken (size: none)
   std::int64_t best_value = -1;
   std::int64_t nodes = 0;
   auto dfs = [&](auto&& self, int d, std::int64_t value) -> void {
     if (++nodes > node_limit) return;
-    if (value + suffix[sz(d)] <= best_value) return;
+    // bound: every knapsack left takes its best column free of the items used so far
+    std::int64_t rest = 0;
+    for (int e = d; e < m; ++e) {
+      std::int64_t top = 0;
+      for (std::size_t t : cand[sz(e)]) {
+        const std::int64_t pr = dw.columns[sz(distinct[t])].profit;
+        if (pr > top && disjoint(t)) top = pr;
+      }
+      rest += top;
+    }
+    if (value + rest <= best_value) return;
     if (d == m) {
       best_value = value;
       std::fill(best.begin(), best.end(), -1);
       for (int e = 0; e < m; ++e) {
-        if (pick[sz(e)] < 0) continue;
-        for (int i : dw.columns[sz(pick[sz(e)])].items) best[sz(i)] = kord[sz(e)];
+        if (pick[sz(e)] == distinct.size()) continue;
+        for (int i : dw.columns[sz(distinct[pick[sz(e)]])].items) best[sz(i)] = kord[sz(e)];
       }
       return;
     }
-    for (int c : cand[sz(d)]) {
-      const DwColumn& col = dw.columns[sz(c)];
-      bool free = true;
-      for (int i : col.items) free = free && !used[sz(i)];
-      if (!free) continue;
-      for (int i : col.items) used[sz(i)] = 1;
-      pick[sz(d)] = c;
-      self(self, d + 1, value + col.profit);
-      pick[sz(d)] = -1;
-      for (int i : col.items) used[sz(i)] = 0;
+    for (std::size_t t : cand[sz(d)]) {
+      if (!disjoint(t)) continue;
+      for (std::size_t k = 0; k < words; ++k) used[k] |= bits[t * words + k];
+      pick[sz(d)] = t;
+      self(self, d + 1, value + dw.columns[sz(distinct[t])].profit);
+      pick[sz(d)] = distinct.size();
+      for (std::size_t k = 0; k < words; ++k) used[k] &= ~bits[t * words + k];
       if (nodes > node_limit) return;
     }
     self(self, d + 1, value);

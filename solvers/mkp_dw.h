@@ -68,9 +68,13 @@ struct DwResult {
   std::int64_t bound = 0;   // >= the MKP optimum: the best lagrangian value of the rounds, floored
   double lp_value = 0.0;    // master LP value of the last round
   bool converged = false;   // no column priced out in the last round: lp_value is the DW bound
+  // stopped because bound == floor(lp_value): the master value is at most the DW bound, so
+  // further rounds could not lower the integer bound (lp_value may still be below the DW bound)
+  bool attained = false;
   int rounds = 0;           // pricing rounds run
   std::int64_t scale = 1;   // multipliers are in units of 1 / scale of a profit
   std::vector<std::int64_t> multipliers;  // per item, scale * lambda_i of `bound`
+  std::int64_t scaled_value = 0;          // scale * L(lambda) at those multipliers (exact)
   std::vector<DwColumn> columns;          // every column of the master (the starting ones first)
   std::vector<double> x;                  // the last master solution, per column
 };
@@ -82,6 +86,19 @@ struct DwResult {
 // solution is not feasible.
 DwResult mkp_dw_bound(const MkpInstance& instance, const std::vector<std::vector<int>>& start,
                       const DwOptions& options = {});
+
+// Reduced-cost fixing from the multipliers of `dw`: which pairs (item i, knapsack j) a solution
+// worth more than `target` may still use. For any lambda >= 0 and any solution with fillings S_j,
+//   value = L(lambda) - sum_j delta_j - sum of lambda_i over the items it leaves out,
+// delta_j = (best filling of j at reduced profits p - lambda) - (p - lambda)(S_j) >= 0. So a
+// pair whose best filling of j containing i falls short of j's best by more than
+// L(lambda) - (target + 1) is in no such solution. Per knapsack one DP over capacity for the
+// items of positive reduced profit, kept backward (B_t(c): items t.. within c) and rolled
+// forward, gives every item's best filling with it in O(n c_j) time and memory; a knapsack
+// whose table would exceed `cell_budget` cells keeps all its pairs. Returns allowed[i][j]
+// (false: fixed out; also false where i may not go into j or does not fit).
+std::vector<std::vector<bool>> mkp_dw_fixing(const MkpInstance& instance, const DwResult& dw,
+                                             std::int64_t target, std::int64_t cell_budget);
 
 // The best solution made of the columns of `dw`, at most one per knapsack, no item twice: a
 // column may go into any knapsack whose capacity holds it and that allows all of its items.

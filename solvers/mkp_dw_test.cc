@@ -17,6 +17,7 @@
 #include "model/random.h"
 #include "solvers/instance_generator.h"
 #include "solvers/mkp.h"
+#include "tests/sample_scale.h"
 
 namespace dta::solvers {
 namespace {
@@ -71,21 +72,6 @@ MkpInstance random_instance(Rng& rng, int n, int m, int kind, bool restricted) {
     }
   }
   return in;
-}
-
-// no item of positive profit fits a knapsack it may go into: the master would start without a
-// column, and mkp_dw_bound crashes in Clp's primal on that empty master (a bug reported, see
-// MkpDw.DISABLED_NothingToPrice); the random tests leave these instances out until it is fixed
-bool nothing_to_price(const MkpInstance& in) {
-  for (int i = 0; i < in.items(); ++i) {
-    for (int j = 0; j < in.knapsacks(); ++j) {
-      if (in.profits[sz(i)] > 0 && in.may_assign(i, j) &&
-          in.weights[sz(i)] <= in.capacities[sz(j)]) {
-        return false;
-      }
-    }
-  }
-  return true;
 }
 
 // the lagrangian value, scaled, of the multipliers lam (in units of 1 / scale):
@@ -221,12 +207,27 @@ void check_dw(const MkpInstance& in, const std::vector<std::vector<int>>& start,
     EXPECT_LE(x, 1.0 + 1e-7);
   }
 
+  // no column at all (no item of positive profit fits a knapsack it may go into): no master
+  // is solved and the bound is L(0) = 0
+  if (dw.columns.empty()) {
+    EXPECT_TRUE(dw.converged);
+    EXPECT_EQ(0, dw.rounds);
+    EXPECT_EQ(0, dw.bound);
+    ++converged;
+    return;
+  }
   // the master LP: restricted to some columns it is at most the DW bound, which is at most
   // every lagrangian value; so floor(lp_value) <= bound (up to Clp's tolerance)
   ASSERT_GE(dw.rounds, 1);
   ASSERT_LE(dw.rounds, DwOptions{}.max_rounds);
   const double slack = lp_slack(in);
   EXPECT_LE(std::floor(dw.lp_value - slack), static_cast<double>(dw.bound));
+  // stopped with the bound at floor(lp_value): the stopping test itself, exactly
+  if (dw.attained) {
+    ++converged;
+    EXPECT_FALSE(dw.converged);
+    EXPECT_LE(static_cast<double>(dw.bound), std::floor(dw.lp_value));
+  }
   if (dw.converged) {
     ++converged;
     // converged: with (pi, mu) the duals of the last master, lp_value = sum pi + sum mu (minus
@@ -280,15 +281,16 @@ TEST(MkpDw, HeaderExample) {
 }
 
 // thousands of small random instances: the bound and its certificate against enumeration
+// (a quarter of them under the sanitizers, where Clp's allocations make each case 70x slower)
 TEST(MkpDw, RandomSmallAgainstBruteForce) {
   Rng rng(20270117);
+  const int cases = dta::testing_support::scaled_cases(2000, 100);
   int converged = 0, runs = 0, below_surrogate = 0;
-  for (int t = 0; runs < 2 * 2000; ++t) {
+  for (int t = 0; runs < 2 * cases; ++t) {
     const int n = 1 + static_cast<int>(rng.uniform_int(10));
     const int m = 1 + static_cast<int>(rng.uniform_int(4));
     const int kind = t % 6;
     const MkpInstance in = random_instance(rng, n, m, kind, (t / 6) % 2 == 1);
-    if (nothing_to_price(in)) continue;
     const std::int64_t opt = solve_mkp_dp(in).value;
     const MkpResult h = mkp_heuristic(in);
     ASSERT_TRUE(mkp_is_feasible(in, h.assignment));
@@ -300,7 +302,8 @@ TEST(MkpDw, RandomSmallAgainstBruteForce) {
     if (dw.bound < mkp_surrogate_bound(in)) ++below_surrogate;
     if (testing::Test::HasFailure()) return;
   }
-  // 10 items at most: the column generation converges within its 100 rounds every time
+  // 10 items at most: the column generation converges (or attains the floor of its master
+  // value) within its 100 rounds every time
   EXPECT_EQ(runs, converged);
   // and the DW bound is often strictly below the surrogate bound
   EXPECT_GT(below_surrogate, 100);
@@ -344,7 +347,6 @@ TEST(MkpDw, RoundLimitsKeepTheBoundValid) {
     const int n = 1 + static_cast<int>(rng.uniform_int(10));
     const int m = 1 + static_cast<int>(rng.uniform_int(4));
     const MkpInstance in = random_instance(rng, n, m, t % 6, (t / 6) % 2 == 1);
-    if (nothing_to_price(in)) continue;
     const std::int64_t opt = solve_mkp_dp(in).value;
     SCOPED_TRACE("instance " + std::to_string(t));
     const DwResult full = mkp_dw_bound(in, {});
@@ -363,8 +365,9 @@ TEST(MkpDw, RoundLimitsKeepTheBoundValid) {
       EXPECT_GE(dw.bound, full.bound);
       previous = dw.bound;
       if (rounds == 0) {
-        // no master solved: the multipliers 0, every knapsack filled on its own
-        EXPECT_FALSE(dw.converged);
+        // no master solved: the multipliers 0, every knapsack filled on its own (converged
+        // only when there is no column to start a master with)
+        EXPECT_EQ(dw.columns.empty(), dw.converged);
         EXPECT_EQ(std::vector<std::int64_t>(sz(n), 0), dw.multipliers);
         EXPECT_EQ(lagrangian_by_enumeration(in, dw.multipliers, 1), dw.bound);
       }
@@ -485,7 +488,6 @@ TEST(MkpDw, TargetStopsEarly) {
     const int n = 2 + static_cast<int>(rng.uniform_int(9));
     const int m = 1 + static_cast<int>(rng.uniform_int(4));
     const MkpInstance in = random_instance(rng, n, m, t % 6, (t / 6) % 2 == 1);
-    if (nothing_to_price(in)) continue;
     const std::int64_t opt = solve_mkp_dp(in).value;
     SCOPED_TRACE("instance " + std::to_string(t));
     const DwResult full = mkp_dw_bound(in, {});
@@ -537,10 +539,9 @@ TEST(MkpDw, EmptyInstances) {
 }
 
 // items and knapsacks but no item of positive profit that fits an allowed knapsack: the bound
-// is 0 (every lagrangian filling is empty at lambda = 0) and no column is packed. Disabled:
-// mkp_dw_bound crashes (SIGSEGV in ClpSimplexPrimal::primal) on the master without a column;
-// run with --gtest_also_run_disabled_tests once that is fixed, and drop nothing_to_price
-TEST(MkpDw, DISABLED_NothingToPrice) {
+// is 0 (every lagrangian filling is empty at lambda = 0), no master is solved (Clp's primal
+// used to crash on a master without a column) and no column is packed
+TEST(MkpDw, NothingToPrice) {
   const MkpInstance nothing_fits{
       .profits = {3, 4}, .weights = {6, 7}, .capacities = {5, 0}, .allowed = {}};
   const DwResult c = mkp_dw_bound(nothing_fits, {{-1, -1}});
