@@ -844,7 +844,13 @@ class Search {
   // the first knapsack position (in kord_) some item of rem_ may enter, m if none
   int first_open_position() const;
   // i may enter knapsack j on this path: allowed there and not excluded by branching
-  bool may_enter(int i, int j) const { return c_.allowed(i, j) && kpos_[sz(j)] >= from_[sz(i)]; }
+  bool may_enter(int i, int j) const {
+    return c_.allowed(i, j) && kpos_[sz(j)] >= from_[sz(i)] &&
+           (fixed_out_.empty() || !fixed_out_[sz(i) * sz(c_.m) + sz(j)]);
+  }
+  // pairs (item, knapsack) of no solution better than the incumbent, by the reduced-cost fixing
+  // of the root's column generation (empty: none)
+  std::vector<std::uint8_t> fixed_out_;
   void consider(const std::vector<int>& bin, std::int64_t value);
   bool limit_hit();
   // the Dantzig-Wolfe bound of the node by column generation (mkp_dw.h), relative to value_;
@@ -852,6 +858,7 @@ class Search {
   std::int64_t dantzig_wolfe();
   std::vector<std::int64_t> dw_lam_;  // multipliers of the root's column generation (or empty)
   bool dw_converged_ = false;         // that column generation converged
+  bool dw_ran_ = false;               // the root's column generation has run
 
   const Core& c_;
   const MkpOptions& opt_;
@@ -879,6 +886,18 @@ class Search {
   std::int64_t brk_wsum_ = 0;
   std::int64_t brk_cap_ = 0;
   const std::vector<std::int64_t>* parent_lam_ = nullptr;
+  // the lagrangian knapsacks of a node evaluated with one iteration: a child evaluated at the
+  // same multipliers keeps knapsack j's solution when j's residual is unchanged and every item
+  // of it may still enter j (its candidates only shrink down the tree, so it stays optimal)
+  struct LrCache {
+    std::vector<std::int64_t> res;         // residuals at that node
+    std::vector<std::vector<int>> sel;     // per knapsack its knapsack solution
+    std::vector<std::int64_t> z;           // per knapsack its value (scaled)
+  };
+  const LrCache* parent_cache_ = nullptr;  // the parent's (knapsack search only), or null
+  LrCache cache_out_;                      // this node's, when lr_cached_
+  bool lr_cached_ = false;
+  std::vector<std::uint8_t> in_rem_;       // per core item: in rem_ (lagrangian scratch)
 
   // bin completion state
   struct Subset {
@@ -1171,10 +1190,14 @@ std::int64_t Search::evaluate(int k) {
   }
   // the Dantzig-Wolfe bound at the root of the knapsack search (its multipliers start the
   // lagrangian of every node below)
-  if (knapsacks_mode_ && nodes <= 1 && lr_enabled_ && opt_.dw_root_rounds > 0 &&
+  // (once: the root is evaluated again on the pairs its reduced-cost fixing leaves, where the
+  // surrogate, its split and the other bounds see the smaller problem)
+  if (knapsacks_mode_ && nodes <= 1 && !dw_ran_ && lr_enabled_ && opt_.dw_root_rounds > 0 &&
       static_cast<int>(rem_.size()) <= opt_.lagrangian_max_items) {
+    dw_ran_ = true;
     bound = std::min(bound, value_ + dantzig_wolfe());
     if (bound <= best_value) return bound;
+    if (!fixed_out_.empty()) return std::min(bound, evaluate(k));
   }
   // the fill-count bound (knapsack search only; dropped when 64 tries gained nothing)
   if (knapsacks_mode_ && opt_.count_bound && cb_useful_) {
@@ -1228,10 +1251,14 @@ std::int64_t Search::evaluate(int k) {
     } else {
       lam_ = *parent_lam_;
     }
-    // (after a converged column generation the root's multipliers are already the best ones)
-    const int iterations = !(root && nodes <= 1) ? opt_.lagrangian_node_iterations
-                           : dw_converged_       ? 1
-                                                 : opt_.lagrangian_root_iterations;
+    // (after a converged column generation its multipliers are already the best ones)
+    int iterations = opt_.lagrangian_root_iterations;
+    if (!(root && nodes <= 1)) {
+      iterations = dw_converged_ ? opt_.lagrangian_node_iterations_dw
+                                 : opt_.lagrangian_node_iterations;
+    } else if (dw_converged_) {
+      iterations = 1;
+    }
     const std::int64_t lr =
         lagrangian(iterations, best_value - value_, root && nodes <= 1 ? kInf : bound - value_);
     bound = std::min(bound, value_ + lr);
@@ -1250,6 +1277,12 @@ std::int64_t Search::lagrangian(int iterations, std::int64_t target, std::int64_
   lr_z_.assign(sz(c_.m), 0);
   KnapsackInstance kp;
   std::vector<int> kp_items;
+  // the parent's knapsack solutions serve the first iteration if its multipliers are these
+  in_rem_.assign(sz(c_.n), 0);
+  for (int i : rem_) in_rem_[sz(i)] = 1;
+  bool reuse = parent_cache_ != nullptr && parent_lam_ != nullptr && *parent_lam_ == lam_ &&
+               parent_cache_->sel.size() == sz(c_.m);
+  lr_cached_ = false;
   for (int it = 0; it < iterations; ++it) {
     std::int64_t ub = 0;
     for (int i : rem_) {
@@ -1260,6 +1293,21 @@ std::int64_t Search::lagrangian(int iterations, std::int64_t target, std::int64_
     for (int j = 0; j < c_.m; ++j) {
       lr_sel_[sz(j)].clear();
       if (res_[sz(j)] == 0) continue;
+      if (reuse && parent_cache_->res[sz(j)] == res_[sz(j)]) {
+        bool still = true;
+        for (int i : parent_cache_->sel[sz(j)]) still = still && in_rem_[sz(i)] && may_enter(i, j);
+        if (still) {
+          lr_sel_[sz(j)] = parent_cache_->sel[sz(j)];
+          const std::int64_t z = parent_cache_->z[sz(j)];
+          ub += z;
+          lr_z_cur_[sz(j)] = z;
+          for (int i : lr_sel_[sz(j)]) {
+            ++count_[sz(i)];
+            lr_pick_[sz(i)] = j;
+          }
+          continue;
+        }
+      }
       int twin = -1;
       for (int j2 = 0; j2 < j && twin < 0; ++j2) {
         if (c_.bin_class[sz(j2)] == c_.bin_class[sz(j)] && res_[sz(j2)] == res_[sz(j)]) twin = j2;
@@ -1299,6 +1347,13 @@ std::int64_t Search::lagrangian(int iterations, std::int64_t target, std::int64_
         ++count_[sz(i)];
         lr_pick_[sz(i)] = j;
       }
+    }
+    reuse = false;
+    if (iterations == 1) {
+      cache_out_.res = res_;
+      cache_out_.sel = lr_sel_;
+      cache_out_.z = lr_z_cur_;
+      lr_cached_ = true;
     }
     if (ub < best_ub) {
       best_ub = ub;
@@ -1357,49 +1412,79 @@ std::int64_t Search::lagrangian(int iterations, std::int64_t target, std::int64_
 }
 
 std::int64_t Search::dantzig_wolfe() {
-  // the node as an instance of its own: the items of rem_, the residual capacities
-  MkpInstance sub;
-  const int q = static_cast<int>(rem_.size());
-  sub.capacities = res_;
-  sub.allowed.assign(sz(q), std::vector<bool>(sz(c_.m), false));
-  for (int t = 0; t < q; ++t) {
-    const int i = rem_[sz(t)];
-    sub.profits.push_back(c_.p[sz(i)]);
-    sub.weights.push_back(c_.w[sz(i)]);
-    for (int j = 0; j < c_.m; ++j) sub.allowed[sz(t)][sz(j)] = may_enter(i, j) && c_.w[sz(i)] <= res_[sz(j)];
+  std::int64_t bound = kInf;
+  DwResult pool;            // the columns of all passes
+  MkpInstance unrestricted;  // the node before any fixing
+  // passes: each column generation runs on the pairs the fixing of the pass before left, so
+  // that its columns (and their packing) concentrate on the solutions still in question
+  for (int pass = 0; pass < 3; ++pass) {
+    // the node as an instance of its own: the items of rem_, the residual capacities
+    MkpInstance sub;
+    const int q = static_cast<int>(rem_.size());
+    sub.capacities = res_;
+    sub.allowed.assign(sz(q), std::vector<bool>(sz(c_.m), false));
+    for (int t = 0; t < q; ++t) {
+      const int i = rem_[sz(t)];
+      sub.profits.push_back(c_.p[sz(i)]);
+      sub.weights.push_back(c_.w[sz(i)]);
+      for (int j = 0; j < c_.m; ++j) {
+        sub.allowed[sz(t)][sz(j)] = may_enter(i, j) && c_.w[sz(i)] <= res_[sz(j)];
+      }
+    }
+    // the incumbent's packing of these items starts the master when it fits the node
+    std::vector<std::vector<int>> start(1, std::vector<int>(sz(q), -1));
+    for (int t = 0; t < q; ++t) start[0][sz(t)] = best_bin.empty() ? -1 : best_bin[sz(rem_[sz(t)])];
+    if (!mkp_is_feasible(sub, start[0])) start.clear();
+    DwOptions o;
+    o.max_rounds = opt_.dw_root_rounds;
+    o.target = best_value - value_;
+    if (opt_.time_limit_seconds > 0) {
+      o.time_limit_seconds = std::max(1e-3, opt_.time_limit_seconds - seconds_since(start_));
+    }
+    DwResult dw = mkp_dw_bound(sub, start, o);
+    bound = std::min(bound, dw.bound);
+    dw_converged_ = dw.converged || dw.attained;
+    dw_lam_.assign(sz(c_.n), 0);
+    for (int t = 0; t < q; ++t) {
+      const i128 l = static_cast<i128>(dw.multipliers[sz(t)]) * lr_scale_ / dw.scale;
+      dw_lam_[sz(rem_[sz(t)])] = static_cast<std::int64_t>(l);
+    }
+    // the columns of every pass packed into a solution, the capacity they leave refilled
+    pool.columns.insert(pool.columns.end(), dw.columns.begin(), dw.columns.end());
+    pool.x.insert(pool.x.end(), dw.x.begin(), dw.x.end());
+    if (pass == 0) unrestricted = sub;
+    const std::vector<int> a = mkp_pack_columns(unrestricted, pool, 200'000);
+    std::vector<int> bin = bin_;
+    std::vector<std::int64_t> r = res_;
+    std::int64_t v = value_;
+    for (int t = 0; t < q; ++t) {
+      const int j = a[sz(t)];
+      if (j < 0) continue;
+      bin[sz(rem_[sz(t)])] = j;
+      r[sz(j)] -= c_.w[sz(rem_[sz(t)])];
+      v += c_.p[sz(rem_[sz(t)])];
+    }
+    refill_knapsacks(bin, r, v);
+    pair_refill(bin, r, v, 3);
+    v += greedy_fill(c_, bin, r, rem_);
+    consider(bin, v);
+    if (bound <= best_value - value_ || !opt_.dw_fixing) break;
+    // reduced-cost fixing against the incumbent: pairs that cannot be in a better solution
+    const std::vector<std::vector<bool>> keep =
+        mkp_dw_fixing(sub, dw, best_value - value_, std::int64_t{1} << 21);
+    if (fixed_out_.empty()) fixed_out_.assign(sz(c_.n) * sz(c_.m), 0);
+    int newly = 0;
+    for (int t = 0; t < q; ++t) {
+      for (int j = 0; j < c_.m; ++j) {
+        if (sub.allowed[sz(t)][sz(j)] && !keep[sz(t)][sz(j)]) {
+          fixed_out_[sz(rem_[sz(t)]) * sz(c_.m) + sz(j)] = 1;
+          ++newly;
+        }
+      }
+    }
+    if (newly == 0) break;
   }
-  // the incumbent's packing of these items starts the master when it fits the node
-  std::vector<std::vector<int>> start(1, std::vector<int>(sz(q), -1));
-  for (int t = 0; t < q; ++t) start[0][sz(t)] = best_bin.empty() ? -1 : best_bin[sz(rem_[sz(t)])];
-  if (!mkp_is_feasible(sub, start[0])) start.clear();
-  DwOptions o;
-  o.max_rounds = opt_.dw_root_rounds;
-  o.target = best_value - value_;
-  if (opt_.time_limit_seconds > 0) {
-    o.time_limit_seconds = std::max(1e-3, opt_.time_limit_seconds - seconds_since(start_));
-  }
-  const DwResult dw = mkp_dw_bound(sub, start, o);
-  dw_converged_ = dw.converged;
-  dw_lam_.assign(sz(c_.n), 0);
-  for (int t = 0; t < q; ++t) {
-    const i128 l = static_cast<i128>(dw.multipliers[sz(t)]) * lr_scale_ / dw.scale;
-    dw_lam_[sz(rem_[sz(t)])] = static_cast<std::int64_t>(l);
-  }
-  // the columns packed into a solution, the capacity they leave filled greedily
-  const std::vector<int> a = mkp_pack_columns(sub, dw, 200'000);
-  std::vector<int> bin = bin_;
-  std::vector<std::int64_t> r = res_;
-  std::int64_t v = value_;
-  for (int t = 0; t < q; ++t) {
-    const int j = a[sz(t)];
-    if (j < 0) continue;
-    bin[sz(rem_[sz(t)])] = j;
-    r[sz(j)] -= c_.w[sz(rem_[sz(t)])];
-    v += c_.p[sz(rem_[sz(t)])];
-  }
-  v += greedy_fill(c_, bin, r, rem_);
-  consider(bin, v);
-  return dw.bound;
+  return bound;
 }
 
 void Search::run() {
@@ -1734,6 +1819,7 @@ void Search::run_knapsacks() {
     std::size_t trail = 0;   // trail_ size before this node's reductions
     std::int64_t bound = 0;  // bound of this node
     std::vector<std::int64_t> lam;  // lagrangian multipliers reached here (may be empty)
+    LrCache cache;                  // its lagrangian knapsacks (when evaluated in one iteration)
   };
   std::vector<KFrame> st;
   std::vector<int> items;
@@ -1741,12 +1827,14 @@ void Search::run_knapsacks() {
   // evaluate the node of the current state; push it if it must be branched on
   auto open = [&](std::int64_t parent_bound) {
     parent_lam_ = st.empty() ? nullptr : &st.back().lam;
+    parent_cache_ = st.empty() ? nullptr : &st.back().cache;
     const std::int64_t b = std::min(parent_bound, evaluate(0));
     if (b <= best_value || rem_.empty()) return;
     KFrame f;
     f.trail = trail_.size();
     f.bound = b;
     if (lr_enabled_ && !lam_.empty()) f.lam = lam_;
+    if (lr_enabled_ && lr_cached_ && lr_valid_) f.cache = std::move(cache_out_);
     lam_.clear();
     reduce_items(b);
     const int t = first_open_position();
@@ -2088,6 +2176,10 @@ void MkpOptions::validate() const {
   }
   if (dw_root_rounds < 0) {
     throw Error("MkpOptions.dw_root_rounds must be >= 0, got " + std::to_string(dw_root_rounds));
+  }
+  if (lagrangian_node_iterations_dw < 0) {
+    throw Error("MkpOptions.lagrangian_node_iterations_dw must be >= 0, got " +
+                std::to_string(lagrangian_node_iterations_dw));
   }
 }
 

@@ -39,6 +39,16 @@
 //   UB = sum_i lambda_i + sum_j KP_j(p - lambda); lambda by projected subgradient (Polyak
 //   steps), started at the Dantzig multipliers at the root and warm-started from the parent
 //   elsewhere. At its best it equals the LP bound of the set-partitioning formulation.
+// - Dantzig-Wolfe bound at the root of the knapsack search (mkp_dw.h): that LP bound itself,
+//   by column generation (Clp for the master, a 0-1 knapsack per knapsack for the pricing),
+//   valid in exact integers at every round. Its columns packed into a solution (at most one
+//   per knapsack, then refilled) give an incumbent; reduced-cost fixing closes for the whole
+//   search the (item, knapsack) pairs of no solution better than it, and the column
+//   generation runs again on what is left (at most 3 passes). Its multipliers are those of
+//   every node's lagrangian, evaluated once (a child reuses its parent's knapsack solutions
+//   where nothing it holds has changed). On inverse strongly correlated instances with 3 to 5
+//   heavy items per knapsack it is 1 to 8 units above the optimum where the surrogate and
+//   fill-count bounds are 5 to 20 above.
 // - incumbents: greedy by efficiency into the best-fitting knapsack, then local improvement
 //   (insert, swap, move-and-insert), the partial splits of every surrogate solution and the
 //   repaired knapsack solutions of the lagrangian.
@@ -80,7 +90,8 @@
 // knapsack problems", EJOR 114 (1999) 528-541; A. S. Fukunaga, R. E. Korf, "Bin completion
 // algorithms for multicontainer packing, knapsack, and covering problems", JAIR 28 (2007)
 // 393-429; A. S. Fukunaga, "A branch-and-bound algorithm for hard multiple knapsack problems",
-// Annals of Operations Research 184 (2011) 97-119.
+// Annals of Operations Research 184 (2011) 97-119; G. B. Dantzig, P. Wolfe, "Decomposition
+// principle for linear programs", Operations Research 8 (1960) 101-111 (see mkp_dw.h).
 #pragma once
 
 #include <cstdint>
@@ -126,6 +137,14 @@ struct MkpOptions {
   // Dantzig-Wolfe bound, its columns packed into an incumbent, and its multipliers as the start
   // of every node's lagrangian (needs the lagrangian on, and at most lagrangian_max_items items)
   int dw_root_rounds = 100;
+  // reduced-cost fixing after the root's column generation (mkp_dw_fixing): the (item,
+  // knapsack) pairs of no solution better than the incumbent are closed for the whole search,
+  // and the column generation runs again on the rest (at most 3 passes)
+  bool dw_fixing = true;
+  // subgradient iterations at the nodes when the root's column generation converged: its
+  // multipliers are then kept, and with 1 a child reuses every lagrangian knapsack of its
+  // parent whose residual and chosen items it still has
+  int lagrangian_node_iterations_dw = 1;
   // throws dta::Error naming the bad field (negative or NaN limits)
   void validate() const;
 };
