@@ -250,7 +250,11 @@ std::vector<std::vector<bool>> mkp_dw_fixing(const MkpInstance& in, const DwResu
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < m; ++j) allowed[sz(i)][sz(j)] = fits(in, i, j);
   }
+  // (the argument needs lambda >= 0: other multipliers fix nothing)
   if (dw.multipliers.size() != sz(n)) return allowed;
+  for (std::int64_t l : dw.multipliers) {
+    if (l < 0) return allowed;
+  }
   const std::int64_t S = dw.scale;
   const std::vector<std::int64_t>& lam = dw.multipliers;
   std::vector<std::int64_t> rp(sz(n));
@@ -267,8 +271,9 @@ std::vector<std::vector<bool>> mkp_dw_fixing(const MkpInstance& in, const DwResu
     for (int i = 0; i < n; ++i) {
       if (fits(in, i, j) && rp[sz(i)] > 0) pos.push_back(i);
     }
-    const std::int64_t cells = (static_cast<std::int64_t>(pos.size()) + 1) * (cap + 1);
-    if (cells > cell_budget) {
+    // (compared in 128 bits: a capacity near 2^63 must not wrap the count)
+    const i128 cells = (static_cast<i128>(pos.size()) + 1) * (static_cast<i128>(cap) + 1);
+    if (cells > static_cast<i128>(cell_budget)) {
       best[sz(j)] = -1;  // not known: this knapsack keeps every pair
       continue;
     }

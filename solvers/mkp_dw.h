@@ -94,9 +94,10 @@ DwResult mkp_dw_bound(const MkpInstance& instance, const std::vector<std::vector
 // pair whose best filling of j containing i falls short of j's best by more than
 // L(lambda) - (target + 1) is in no such solution. Per knapsack one DP over capacity for the
 // items of positive reduced profit, kept backward (B_t(c): items t.. within c) and rolled
-// forward, gives every item's best filling with it in O(n c_j) time and memory; a knapsack
-// whose table would exceed `cell_budget` cells keeps all its pairs. Returns allowed[i][j]
-// (false: fixed out; also false where i may not go into j or does not fit).
+// forward, gives every item's best filling with it in O(n c_j) time and memory. If one
+// knapsack's table would exceed `cell_budget` cells, L(lambda) is not known and nothing is
+// fixed; nor is anything with multipliers of the wrong size or a negative one. Returns
+// allowed[i][j] (false: fixed out; also false where i may not go into j or does not fit).
 std::vector<std::vector<bool>> mkp_dw_fixing(const MkpInstance& instance, const DwResult& dw,
                                              std::int64_t target, std::int64_t cell_budget);
 

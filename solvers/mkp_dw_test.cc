@@ -1001,10 +1001,9 @@ TEST(MkpDwFixing, WrongSizeMultipliersFixNothing) {
 
 // a capacity near 2^62: the knapsack's table, (3 + 1) x (2^62 + 1) cells, is far over the
 // budget and every pair must be kept (the three items fit together, so no pair could be fixed
-// anyway). DISABLED: mkp_dw_fixing computes (positive items + 1) * (c_j + 1) in int64_t, which
-// overflows to 4 and passes the budget test; the table is then resized to 4 cells and the DP
-// writes far out of bounds (segmentation fault; reported)
-TEST(MkpDwFixing, DISABLED_HugeCapacityKeepsEveryPair) {
+// anyway). The cell count (positive items + 1) * (c_j + 1) is compared in 128 bits: in int64_t
+// it wrapped to 4, passed the budget test and the DP wrote far out of bounds
+TEST(MkpDwFixing, HugeCapacityKeepsEveryPair) {
   using namespace fixing;
   const MkpInstance in{.profits = {3, 2, 2},
                        .weights = {1, 1, 1},
@@ -1015,6 +1014,19 @@ TEST(MkpDwFixing, DISABLED_HugeCapacityKeepsEveryPair) {
   dw.multipliers = {0, 0, 0};
   dw.bound = dw.scaled_value = 3 + 2 + 2;
   EXPECT_EQ((Table{{true}, {true}, {true}}), mkp_dw_fixing(in, dw, 6, std::int64_t{1} << 21));
+}
+
+// a negative multiplier breaks the argument (value = L - sum delta - sum of the multipliers of
+// the items left out needs lambda >= 0): profits (4, 5, 5), weights (1, 3, 2), one knapsack of
+// capacity 3, lambda = (-3, 1, 1) at scale 1 would fix item 1 although item 1 alone is worth
+// 5 > target 3; such multipliers fix nothing
+TEST(MkpDwFixing, NegativeMultipliersFixNothing) {
+  using namespace fixing;
+  const MkpInstance in{.profits = {4, 5, 5}, .weights = {1, 3, 2}, .capacities = {3}, .allowed = {}};
+  DwResult dw;
+  dw.scale = 1;
+  dw.multipliers = {-3, 1, 1};
+  EXPECT_EQ((Table{{true}, {true}, {true}}), mkp_dw_fixing(in, dw, 3, std::int64_t{1} << 21));
 }
 
 }  // namespace
