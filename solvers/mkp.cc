@@ -845,8 +845,11 @@ class Search {
   int first_open_position() const;
   // i may enter knapsack j on this path: allowed there and not excluded by branching
   bool may_enter(int i, int j) const {
-    return c_.allowed(i, j) && kpos_[sz(j)] >= from_[sz(i)] &&
-           (fixed_out_.empty() || !fixed_out_[sz(i) * sz(c_.m) + sz(j)]);
+    return may_enter_unfixed(i, j) && (fixed_out_.empty() || !fixed_out_[sz(i) * sz(c_.m) + sz(j)]);
+  }
+  // the same before the root's reduced-cost fixing
+  bool may_enter_unfixed(int i, int j) const {
+    return c_.allowed(i, j) && kpos_[sz(j)] >= from_[sz(i)];
   }
   // pairs (item, knapsack) of no solution better than the incumbent, by the reduced-cost fixing
   // of the root's column generation (empty: none)
@@ -1847,25 +1850,50 @@ void Search::run_knapsacks() {
     }
     const int j = kord_[sz(t)];
     // the item to branch on: the most efficient one of the best filling of knapsack j alone
-    kp.profits.clear();
-    kp.weights.clear();
-    kp.capacity = res_[sz(j)];
-    items.clear();
-    for (int i : rem_) {
-      if (may_enter(i, j) && c_.w[sz(i)] <= kp.capacity) {
-        kp.profits.push_back(c_.p[sz(i)]);
-        kp.weights.push_back(c_.w[sz(i)]);
-        items.push_back(i);
+    // that may enter j. That filling ignores the root's reduced-cost fixing (which closes
+    // pairs, not items, and so would change the order the search meets the solutions in: the
+    // fixed pairs only prune); only if none of its items may enter j is it taken over the
+    // pairs left open.
+    int pick = -1;
+    for (int pass = 0; pass < 2 && pick < 0; ++pass) {
+      const bool open_only = pass == 1;
+      if (open_only && fixed_out_.empty()) break;
+      kp.profits.clear();
+      kp.weights.clear();
+      kp.capacity = res_[sz(j)];
+      items.clear();
+      for (int i : rem_) {
+        const bool may = open_only ? may_enter(i, j) : may_enter_unfixed(i, j);
+        if (may && c_.w[sz(i)] <= kp.capacity) {
+          kp.profits.push_back(c_.p[sz(i)]);
+          kp.weights.push_back(c_.w[sz(i)]);
+          items.push_back(i);
+        }
+      }
+      if (items.empty()) continue;
+      std::int64_t z = 0;
+      kp_sel_.clear();
+      if (items.size() > 64 ||
+          !small_kp_.solve(kp.profits, kp.weights, kp.capacity, 20'000, z, kp_sel_)) {
+        kp_sel_ = solve_knapsack(kp).selected;
+      }
+      std::sort(kp_sel_.begin(), kp_sel_.end());
+      for (int q : kp_sel_) {
+        if (may_enter(items[sz(q)], j)) {
+          pick = items[sz(q)];
+          break;
+        }
       }
     }
-    int pick = items.front();
-    std::int64_t z = 0;
-    kp_sel_.clear();
-    if (items.size() > 64 ||
-        !small_kp_.solve(kp.profits, kp.weights, kp.capacity, 20'000, z, kp_sel_)) {
-      kp_sel_ = solve_knapsack(kp).selected;
+    if (pick < 0) {
+      // (an empty filling: the most efficient item that may enter j)
+      for (int i : rem_) {
+        if (may_enter(i, j) && c_.w[sz(i)] <= res_[sz(j)]) {
+          pick = i;
+          break;
+        }
+      }
     }
-    if (!kp_sel_.empty()) pick = items[sz(*std::min_element(kp_sel_.begin(), kp_sel_.end()))];
     f.item = pick;
     f.bin = j;
     f.saved_from = from_[sz(pick)];

@@ -305,8 +305,9 @@ TEST(MkpDw, RandomSmallAgainstBruteForce) {
   // 10 items at most: the column generation converges (or attains the floor of its master
   // value) within its 100 rounds every time
   EXPECT_EQ(runs, converged);
-  // and the DW bound is often strictly below the surrogate bound
-  EXPECT_GT(below_surrogate, 100);
+  // and the DW bound is often strictly below the surrogate bound (on 248 of the 2000 instances
+  // of the full sample, 72 of the 500 of a quarter sample)
+  EXPECT_GT(below_surrogate, cases / 20);
 }
 
 // the standard classes of the generator, on 8 to 10 items
