@@ -1281,10 +1281,12 @@ std::int64_t Search::lagrangian(int iterations, std::int64_t target, std::int64_
   KnapsackInstance kp;
   std::vector<int> kp_items;
   // the parent's knapsack solutions serve the first iteration if its multipliers are these
-  in_rem_.assign(sz(c_.n), 0);
-  for (int i : rem_) in_rem_[sz(i)] = 1;
-  bool reuse = parent_cache_ != nullptr && parent_lam_ != nullptr && *parent_lam_ == lam_ &&
-               parent_cache_->sel.size() == sz(c_.m);
+  bool reuse = parent_cache_ != nullptr && parent_lam_ != nullptr &&
+               parent_cache_->sel.size() == sz(c_.m) && *parent_lam_ == lam_;
+  if (reuse) {
+    in_rem_.assign(sz(c_.n), 0);
+    for (int i : rem_) in_rem_[sz(i)] = 1;
+  }
   lr_cached_ = false;
   for (int it = 0; it < iterations; ++it) {
     std::int64_t ub = 0;
