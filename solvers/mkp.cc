@@ -835,6 +835,10 @@ class Search {
   // the best 0-1 knapsack filling of knapsack j (capacity res_[j]) from `pool` (items of rem_
   // allowed in j): its value, its items in kp_sel_ (positions in pool)
   std::int64_t fill_one(int j, const std::vector<int>& pool);
+  // the exact 0-1 knapsack of kp: its value, its items in kp_sel_ (positions in kp); the
+  // depth-first search and DP of SmallKnapsack for at most 64 items (dfs_share as there),
+  // solve_knapsack beyond or when that runs too long
+  std::int64_t best_filling(const KnapsackInstance& kp, std::int64_t dfs_share = 16);
   // incumbent from one 0-1 knapsack per knapsack in turn (smallest first, then largest
   // first), each over the items the previous ones left
   void sequential_fill();
@@ -1335,15 +1339,8 @@ std::int64_t Search::lagrangian(int iterations, std::int64_t target, std::int64_
           }
         }
         if (!kp_items.empty()) {
-          if (kp_items.size() <= 64 && small_kp_.solve(kp.profits, kp.weights, kp.capacity,
-                                                       20'000, z, kp_sel_,
-                                                       knapsacks_mode_ ? 256 : 16)) {
-            for (int t : kp_sel_) lr_sel_[sz(j)].push_back(kp_items[sz(t)]);
-          } else {
-            const KnapsackResult kr = solve_knapsack(kp);
-            z = kr.value;
-            for (int t : kr.selected) lr_sel_[sz(j)].push_back(kp_items[sz(t)]);
-          }
+          z = best_filling(kp, knapsacks_mode_ ? 256 : 16);
+          for (int t : kp_sel_) lr_sel_[sz(j)].push_back(kp_items[sz(t)]);
         }
       }
       ub += z;
@@ -1640,14 +1637,7 @@ void Search::refill_knapsacks(std::vector<int>& bin, std::vector<std::int64_t>& 
       }
     }
     if (items.empty()) continue;
-    std::int64_t z = 0;
-    kp_sel_.clear();
-    if (items.size() > 64 ||
-        !small_kp_.solve(kp.profits, kp.weights, kp.capacity, 20'000, z, kp_sel_)) {
-      const KnapsackResult kr = solve_knapsack(kp);
-      z = kr.value;
-      kp_sel_ = kr.selected;
-    }
+    const std::int64_t z = best_filling(kp);
     if (z <= now) continue;
     for (int i : items) {
       if (bin[sz(i)] == j) bin[sz(i)] = -1;
@@ -1670,16 +1660,21 @@ std::int64_t Search::fill_one(int j, const std::vector<int>& pool) {
     kp_.profits.push_back(c_.p[sz(i)]);
     kp_.weights.push_back(c_.w[sz(i)]);
   }
-  std::int64_t z = 0;
   kp_sel_.clear();
   if (pool.empty()) return 0;
-  if (pool.size() > 64 ||
-      !small_kp_.solve(kp_.profits, kp_.weights, kp_.capacity, 20'000, z, kp_sel_)) {
-    const KnapsackResult kr = solve_knapsack(kp_);
-    z = kr.value;
-    kp_sel_ = kr.selected;
+  return best_filling(kp_);
+}
+
+std::int64_t Search::best_filling(const KnapsackInstance& kp, std::int64_t dfs_share) {
+  std::int64_t z = 0;
+  kp_sel_.clear();
+  if (kp.profits.size() <= 64 &&
+      small_kp_.solve(kp.profits, kp.weights, kp.capacity, 20'000, z, kp_sel_, dfs_share)) {
+    return z;
   }
-  return z;
+  const KnapsackResult kr = solve_knapsack(kp);
+  kp_sel_ = kr.selected;
+  return kr.value;
 }
 
 void Search::pair_refill(std::vector<int>& bin, std::vector<std::int64_t>& r, std::int64_t& v,
@@ -1873,12 +1868,7 @@ void Search::run_knapsacks() {
         }
       }
       if (items.empty()) continue;
-      std::int64_t z = 0;
-      kp_sel_.clear();
-      if (items.size() > 64 ||
-          !small_kp_.solve(kp.profits, kp.weights, kp.capacity, 20'000, z, kp_sel_)) {
-        kp_sel_ = solve_knapsack(kp).selected;
-      }
+      best_filling(kp);
       std::sort(kp_sel_.begin(), kp_sel_.end());
       for (int q : kp_sel_) {
         if (may_enter(items[sz(q)], j)) {
