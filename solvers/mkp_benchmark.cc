@@ -7,8 +7,10 @@
 //   mkp_benchmark --grid=many [--seeds=10] [--time-limit=60]
 //   mkp_benchmark --grid=few  [--seeds=3]  [--time-limit=60]
 // (restrict a table with --class=unc --cap=sim --n=20 --m=10; --lr-node=K sets the lagrangian
-// iterations per node; --verbose prints a line per instance; --dump=DIR writes every instance
-// into DIR as CLASS-CAP-N-M-SEED.mkp)
+// iterations per node, --lr-node-dw=K those after a converged root column generation,
+// --dw-rounds=K its rounds (0: off), --no-dw-fixing turns its reduced-cost fixing off;
+// --verbose prints a line per instance; --dump=DIR writes every instance into DIR as
+// CLASS-CAP-N-M-SEED.mkp)
 // Instances come from the shared generator (instance_generator.h), range R = 1000.
 #include <benchmark/benchmark.h>
 
@@ -89,6 +91,9 @@ struct GridFilter {
   std::string cls, cap;  // empty: all
   int n = 0, m = 0;      // 0: all
   int lr_node = -1;      // lagrangian iterations per node (-1: default)
+  int lr_node_dw = -1;   // the same after a converged root column generation (-1: default)
+  int dw_rounds = -1;    // column generation rounds at the root (-1: default, 0: off)
+  bool dw_fixing = true;  // reduced-cost fixing after the root's column generation
   bool verbose = false;  // one line per instance: seed, value, bound, nodes, seconds
   std::string dump;      // folder to write each instance into (CLASS-CAP-N-M-SEED.mkp), or empty
 };
@@ -135,6 +140,9 @@ int run_grid(const std::string& which, int seeds, double time_limit, const GridF
             dta::solvers::MkpOptions o;
             o.time_limit_seconds = time_limit;
             if (filter.lr_node >= 0) o.lagrangian_node_iterations = filter.lr_node;
+            if (filter.lr_node_dw >= 0) o.lagrangian_node_iterations_dw = filter.lr_node_dw;
+            if (filter.dw_rounds >= 0) o.dw_root_rounds = filter.dw_rounds;
+            o.dw_fixing = filter.dw_fixing;
             const std::clock_t c0 = std::clock();
             const auto r = dta::solvers::solve_mkp(in, o);
             cpu.push_back(static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC);
@@ -195,6 +203,12 @@ int main(int argc, char** argv) {
       filter.m = std::atoi(argv[i] + 4);
     } else if (std::strncmp(argv[i], "--lr-node=", 10) == 0) {
       filter.lr_node = std::atoi(argv[i] + 10);
+    } else if (std::strncmp(argv[i], "--lr-node-dw=", 13) == 0) {
+      filter.lr_node_dw = std::atoi(argv[i] + 13);
+    } else if (std::strncmp(argv[i], "--dw-rounds=", 12) == 0) {
+      filter.dw_rounds = std::atoi(argv[i] + 12);
+    } else if (std::strcmp(argv[i], "--no-dw-fixing") == 0) {
+      filter.dw_fixing = false;
     } else if (std::strncmp(argv[i], "--dump=", 7) == 0) {
       filter.dump = argv[i] + 7;
     } else if (std::strcmp(argv[i], "--verbose") == 0) {
