@@ -64,7 +64,10 @@ void add_value_checks(CLI::App& app) {
       "", "");
   for (CLI::Option* option : app.get_options()) {
     if (option->get_type_size() == 0) continue;  // a flag: no value to check
-    option->check(non_empty);
+    // first of the option's validators, so an empty value is named as such rather than as out
+    // of range or not a number: Option::check appends, Option::transform(Validator) inserts at the
+    // front and keeps the validator as given (here non-modifying: it sees a copy of the value)
+    option->transform(CLI::Validator(non_empty).non_modifying());
     if (option->get_type_name().rfind("UINT", 0) == 0) option->check(non_negative);
   }
   for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) add_value_checks(*sub);

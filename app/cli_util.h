@@ -30,7 +30,8 @@ void make_folder(const std::string& dir);
 // Checks on every option of `app` and its subcommands that takes a value; main calls it once
 // after adding the subcommands:
 // - an empty value ("--comm-range ''") is rejected with "must not be empty" (CLI11 would leave
-//   an optional unset, so the flag would silently mean its default);
+//   an optional unset, so the flag would silently mean its default), before the option's own
+//   validators run (so "--count ''" says so rather than "Value  not in range");
 // - an unsigned number (seeds, counts: type UINT) rejects a negative one with "--seed: must be
 //   a non-negative integer, got '-1'" (CLI11 would read -1 as 2^64 - 1).
 void add_value_checks(CLI::App& app);

@@ -299,7 +299,7 @@ TEST(BadInputSeed, NegativeSeedNamesTheFlagAndTheValue) {
 TEST(BadInputEmptyValue, EveryKindOfOptionRejectsAnEmptyValue) {
   const std::string good = inputs() + "/good.txt";
   const std::string out = temp_dir() + "/out";
-  // (a range check of the option's own comes first and says so)
+  // (the empty check runs before the option's own range, number or emptiness check)
   const std::string empty = ": must not be empty";
   const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
       {{"run", good, "--comm-range", ""}, "--comm-range" + empty},
@@ -308,7 +308,14 @@ TEST(BadInputEmptyValue, EveryKindOfOptionRejectsAnEmptyValue) {
       {{"bench", "comparison", "--seed", "", "--out", out}, "--seed" + empty},
       {{"bench", "comparison", "--out", ""}, "--out" + empty},
       {{"utility", "--scenario", good, "--robot", "0", "--time", ""}, "--time" + empty},
-      {{"instance", "generate", "--problem", "mkp", "--n", ""}, "--n: Value  not in range 1 to 1000000000"},
+      // options with a validator of their own: CLI::Range of an int, of a double, NonNegativeNumber
+      {{"instance", "generate", "--problem", "mkp", "--n", "", "--out", out}, "--n" + empty},
+      {{"gap", "--family", "ANY", "--count", "", "--no-lp", "--out", out}, "--count" + empty},
+      {{"bench", "comparison", "--threads", " ", "--out", out}, "--threads" + empty},
+      {{"run", good, "--threads", "", "--out", out}, "--threads" + empty},
+      {{"solve", "kp", inputs() + "/kp.txt", "--time-limit", ""}, "--time-limit" + empty},
+      {{"oracle", good, "--node-limit", ""}, "--node-limit" + empty},
+      {{"generate", "--caps", "ANY", "--tasks", "", "--out", out}, "--tasks" + empty},
   };
   for (const auto& [args, message] : cases) {
     SCOPED_TRACE(message);
