@@ -1416,6 +1416,7 @@ std::int64_t Search::lagrangian(int iterations, std::int64_t target, std::int64_
 std::int64_t Search::dantzig_wolfe() {
   std::int64_t bound = kInf;
   DwResult pool;            // the columns of all passes
+  std::int64_t best_before = best_value, bound_before = kInf;  // at the last fixing
   MkpInstance unrestricted;  // the node before any fixing
   // passes: each column generation runs on the pairs the fixing of the pass before left, so
   // that its columns (and their packing) concentrate on the solutions still in question
@@ -1471,6 +1472,10 @@ std::int64_t Search::dantzig_wolfe() {
     v += greedy_fill(c_, bin, r, rem_);
     consider(bin, v);
     if (bound <= best_value - value_ || !opt_.dw_fixing) break;
+    // (a later pass fixes more only against a better incumbent or bound)
+    if (pass > 0 && best_value == best_before && bound == bound_before) break;
+    best_before = best_value;
+    bound_before = bound;
     // reduced-cost fixing against the incumbent: pairs that cannot be in a better solution
     const std::vector<std::vector<bool>> keep =
         mkp_dw_fixing(sub, dw, best_value - value_, std::int64_t{1} << 21);
