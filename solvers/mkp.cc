@@ -1216,10 +1216,13 @@ std::int64_t Search::evaluate(int k) {
         if (may_enter(i, j) && c_.w[sz(i)] <= res_[sz(j)]) cb_cand_[sz(j)].push_back(i);
       }
     }
-    // (the deficit refinement at the root only, where closing the gap ends the search)
+    // (the deficit refinement at the root only, where closing the gap ends the search, and not
+    // after a converged column generation: on iscor m = 10, n = 100, seeds 1-30, it closed one
+    // more root there but cost 20 % of a typical root; without it the median time of the
+    // dissimilar cell fell from 0.22 to 0.17 s, with the same instances proven)
     const std::int64_t cb =
         fill_count_bound(c_.w, c_.p, rem_, cb_cand_, res_, red_, cap_sum, best_value - value_,
-                         1 << 18, nodes <= 1 ? (1 << 27) : 0, cb_scratch_);
+                         1 << 18, nodes <= 1 && !dw_converged_ ? (1 << 27) : 0, cb_scratch_);
     {
       ++cb_tries_;
       if (value_ + cb < bound) {
