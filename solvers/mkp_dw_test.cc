@@ -17,6 +17,7 @@
 #include "model/random.h"
 #include "solvers/instance_generator.h"
 #include "solvers/mkp.h"
+#include "solvers/mkp_test_cases.h"
 #include "tests/sample_scale.h"
 
 namespace dta::solvers {
@@ -312,32 +313,13 @@ TEST(MkpDw, RandomSmallAgainstBruteForce) {
 
 // the standard classes of the generator, on 8 to 10 items
 TEST(MkpDw, GeneratedClassesAgainstBruteForce) {
-  const InstanceClass classes[] = {InstanceClass::Uncorrelated, InstanceClass::WeaklyCorrelated,
-                                   InstanceClass::StronglyCorrelated,
-                                   InstanceClass::InverseStronglyCorrelated,
-                                   InstanceClass::SubsetSum};
   int converged = 0;
-  for (InstanceClass cls : classes) {
-    for (CapacityKind cap : {CapacityKind::Similar, CapacityKind::Dissimilar}) {
-      for (std::uint64_t seed = 1; seed <= 10; ++seed) {
-        GeneratorOptions g;
-        g.instance_class = cls;
-        g.capacities = cap;
-        g.n = 8 + static_cast<int>(seed % 3);
-        g.m = 2 + static_cast<int>(seed % 3);
-        g.range = seed % 3 == 0 ? 20 : 100;
-        g.allow_probability = seed % 2 == 0 ? 0.7 : 1.0;
-        g.seed = seed;
-        const MkpInstance in = generate_mkp(g);
-        const std::int64_t opt = solve_mkp_dp(in).value;
-        const std::vector<std::vector<int>> start = {mkp_heuristic(in).assignment};
-        check_dw(in, start, opt, mkp_dw_bound(in, start),
-                 std::string(to_string(cls)) + " " + std::string(to_string(cap)) + " seed " +
-                     std::to_string(seed),
-                 converged);
-        if (testing::Test::HasFailure()) return;
-      }
-    }
+  for (const testing_cases::GeneratedCase& c : testing_cases::generated_small_cases(10, 8, 3, 3)) {
+    const MkpInstance& in = c.instance;
+    const std::int64_t opt = solve_mkp_dp(in).value;
+    const std::vector<std::vector<int>> start = {mkp_heuristic(in).assignment};
+    check_dw(in, start, opt, mkp_dw_bound(in, start), c.label, converged);
+    if (testing::Test::HasFailure()) return;
   }
 }
 

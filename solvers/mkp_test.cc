@@ -13,6 +13,7 @@
 #include "model/error.h"
 #include "model/random.h"
 #include "solvers/instance_generator.h"
+#include "solvers/mkp_test_cases.h"
 
 namespace dta::solvers {
 namespace {
@@ -307,28 +308,9 @@ TEST(Mkp, RandomSmallAgainstBruteForce) {
 
 // the generator's standard classes, tiny range for ties, against brute force
 TEST(Mkp, GeneratedClassesAgainstBruteForce) {
-  const InstanceClass classes[] = {InstanceClass::Uncorrelated, InstanceClass::WeaklyCorrelated,
-                                   InstanceClass::StronglyCorrelated,
-                                   InstanceClass::InverseStronglyCorrelated,
-                                   InstanceClass::SubsetSum};
-  for (InstanceClass cls : classes) {
-    for (CapacityKind cap : {CapacityKind::Similar, CapacityKind::Dissimilar}) {
-      for (std::uint64_t seed = 1; seed <= 40; ++seed) {
-        GeneratorOptions g;
-        g.instance_class = cls;
-        g.capacities = cap;
-        g.n = 5 + static_cast<int>(seed % 4);
-        g.m = 2 + static_cast<int>(seed % 2);
-        g.range = seed % 3 == 0 ? 20 : 100;
-        g.allow_probability = seed % 2 == 0 ? 0.7 : 1.0;
-        g.seed = seed;
-        const MkpInstance in = generate_mkp(g);
-        check_instance(in, brute_force(in),
-                       std::string(to_string(cls)) + " " + std::string(to_string(cap)) + " seed " +
-                           std::to_string(seed));
-        if (testing::Test::HasFailure()) return;
-      }
-    }
+  for (const testing_cases::GeneratedCase& c : testing_cases::generated_small_cases(40, 5, 4, 2)) {
+    check_instance(c.instance, brute_force(c.instance), c.label);
+    if (testing::Test::HasFailure()) return;
   }
 }
 
