@@ -1189,8 +1189,10 @@ std::int64_t Search::evaluate(int k) {
       }
     }
     if (!full && knapsacks_mode_) refill_knapsacks(bin, pres_, v);
-    if (!full && knapsacks_mode_ && nodes <= 1 && v < bound) pair_refill(bin, pres_, v, 3);
-    if (!full && knapsacks_mode_ && nodes <= 1) sequential_fill();
+    // (the root's heuristics once: not again when the root is evaluated after its fixing)
+    const bool first_root = nodes <= 1 && !dw_ran_;
+    if (!full && knapsacks_mode_ && first_root && v < bound) pair_refill(bin, pres_, v, 3);
+    if (!full && knapsacks_mode_ && first_root) sequential_fill();
     if (!full) v += greedy_fill(c_, bin, pres_, rem_);
     consider(bin, v);
     if (bound <= best_value) return bound;
