@@ -864,7 +864,7 @@ class Search {
   // the packing of its columns may improve the incumbent; sets dw_lam_ (scaled by lr_scale_)
   std::int64_t dantzig_wolfe();
   std::vector<std::int64_t> dw_lam_;  // multipliers of the root's column generation (or empty)
-  bool dw_converged_ = false;         // that column generation converged
+  bool dw_converged_ = false;         // it converged or attained the floor of its master value
   bool dw_ran_ = false;               // the root's column generation has run
 
   const Core& c_;
@@ -904,7 +904,6 @@ class Search {
   const LrCache* parent_cache_ = nullptr;  // the parent's (knapsack search only), or null
   LrCache cache_out_;                      // this node's, when lr_cached_
   bool lr_cached_ = false;
-  std::vector<std::uint8_t> in_rem_;       // per core item: in rem_ (lagrangian scratch)
 
   // bin completion state
   struct Subset {
@@ -1292,10 +1291,6 @@ std::int64_t Search::lagrangian(int iterations, std::int64_t target, std::int64_
   // the parent's knapsack solutions serve the first iteration if its multipliers are these
   bool reuse = parent_cache_ != nullptr && parent_lam_ != nullptr &&
                parent_cache_->sel.size() == sz(c_.m) && *parent_lam_ == lam_;
-  if (reuse) {
-    in_rem_.assign(sz(c_.n), 0);
-    for (int i : rem_) in_rem_[sz(i)] = 1;
-  }
   lr_cached_ = false;
   for (int it = 0; it < iterations; ++it) {
     std::int64_t ub = 0;
@@ -1309,7 +1304,8 @@ std::int64_t Search::lagrangian(int iterations, std::int64_t target, std::int64_
       if (res_[sz(j)] == 0) continue;
       if (reuse && parent_cache_->res[sz(j)] == res_[sz(j)]) {
         bool still = true;
-        for (int i : parent_cache_->sel[sz(j)]) still = still && in_rem_[sz(i)] && may_enter(i, j);
+        // (an item not used_ that may enter j, whose residual it fitted, is still a candidate)
+        for (int i : parent_cache_->sel[sz(j)]) still = still && !used_[sz(i)] && may_enter(i, j);
         if (still) {
           lr_sel_[sz(j)] = parent_cache_->sel[sz(j)];
           const std::int64_t z = parent_cache_->z[sz(j)];
@@ -1484,14 +1480,15 @@ std::int64_t Search::dantzig_wolfe() {
     // reduced-cost fixing against the incumbent: pairs that cannot be in a better solution
     const std::vector<std::vector<bool>> keep =
         mkp_dw_fixing(sub, dw, best_value - value_, std::int64_t{1} << 21);
-    if (fixed_out_.empty()) fixed_out_.assign(sz(c_.n) * sz(c_.m), 0);
+    // (fixed_out_ stays empty until a pair is fixed: may_enter and the root's second
+    // evaluation depend on that)
     int newly = 0;
     for (int t = 0; t < q; ++t) {
       for (int j = 0; j < c_.m; ++j) {
-        if (sub.allowed[sz(t)][sz(j)] && !keep[sz(t)][sz(j)]) {
-          fixed_out_[sz(rem_[sz(t)]) * sz(c_.m) + sz(j)] = 1;
-          ++newly;
-        }
+        if (!sub.allowed[sz(t)][sz(j)] || keep[sz(t)][sz(j)]) continue;
+        if (fixed_out_.empty()) fixed_out_.assign(sz(c_.n) * sz(c_.m), 0);
+        fixed_out_[sz(rem_[sz(t)]) * sz(c_.m) + sz(j)] = 1;
+        ++newly;
       }
     }
     if (newly == 0) break;

@@ -259,72 +259,63 @@ std::vector<std::vector<bool>> mkp_dw_fixing(const MkpInstance& in, const DwResu
   const std::vector<std::int64_t>& lam = dw.multipliers;
   std::vector<std::int64_t> rp(sz(n));
   for (int i = 0; i < n; ++i) rp[sz(i)] = S * in.profits[sz(i)] - lam[sz(i)];
-  // L(lambda) recomputed from the same DPs (it is dw.scaled_value when dw came from mkp_dw_bound)
-  std::vector<std::int64_t> best(sz(m), 0);
-  std::vector<std::int64_t> back;  // back[t * (c_j + 1) + c]: positive items t.. within c
-  std::vector<std::int64_t> fwd, nxt;
-  std::vector<int> pos;  // the items of positive reduced profit that fit j
-  std::vector<std::vector<std::int64_t>> shortfall(sz(m));  // per knapsack, per item (or -1: not computed)
+  // L(lambda) is recomputed from the same DPs (it is dw.scaled_value when dw came from
+  // mkp_dw_bound); one knapsack whose table exceeds the budget leaves it unknown: nothing is
+  // fixed, and no DP is run (checked first)
+  std::vector<std::vector<int>> pos(sz(m));  // per knapsack: the items of positive reduced profit that fit
   for (int j = 0; j < m; ++j) {
-    const std::int64_t cap = in.capacities[sz(j)];
-    pos.clear();
     for (int i = 0; i < n; ++i) {
-      if (fits(in, i, j) && rp[sz(i)] > 0) pos.push_back(i);
+      if (fits(in, i, j) && rp[sz(i)] > 0) pos[sz(j)].push_back(i);
     }
     // (compared in 128 bits: a capacity near 2^63 must not wrap the count)
-    const i128 cells = (static_cast<i128>(pos.size()) + 1) * (static_cast<i128>(cap) + 1);
-    if (cells > static_cast<i128>(cell_budget)) {
-      best[sz(j)] = -1;  // not known: this knapsack keeps every pair
-      continue;
-    }
-    const std::size_t P = pos.size();
+    const i128 cells =
+        (static_cast<i128>(pos[sz(j)].size()) + 1) * (static_cast<i128>(in.capacities[sz(j)]) + 1);
+    if (cells > static_cast<i128>(cell_budget)) return allowed;
+  }
+  std::int64_t L = std::accumulate(lam.begin(), lam.end(), std::int64_t{0});
+  std::vector<std::int64_t> back;  // back[t * (c_j + 1) + c]: positive items t.. within c
+  std::vector<std::int64_t> fwd;   // positive items ..t-1 within c
+  std::vector<std::vector<std::int64_t>> shortfall(sz(m));  // per knapsack, per item (-1: fits not)
+  for (int j = 0; j < m; ++j) {
+    const std::int64_t cap = in.capacities[sz(j)];
+    const std::vector<int>& pj = pos[sz(j)];
+    const std::size_t P = pj.size();
     const std::size_t C = static_cast<std::size_t>(cap) + 1;
     back.resize((P + 1) * C);
-    std::fill(back.begin() + static_cast<std::ptrdiff_t>(P * C), back.begin() + static_cast<std::ptrdiff_t>((P + 1) * C), 0);
+    std::fill(back.begin() + static_cast<std::ptrdiff_t>(P * C),
+              back.begin() + static_cast<std::ptrdiff_t>((P + 1) * C), 0);
     for (std::size_t t = P; t-- > 0;) {
-      const std::size_t wt = static_cast<std::size_t>(in.weights[sz(pos[t])]);
+      const std::size_t wt = static_cast<std::size_t>(in.weights[sz(pj[t])]);
       const std::int64_t* below = &back[(t + 1) * C];
       std::int64_t* row = &back[t * C];
       for (std::size_t c = 0; c < C; ++c) {
-        row[c] = c >= wt ? std::max(below[c], below[c - wt] + rp[sz(pos[t])]) : below[c];
+        row[c] = c >= wt ? std::max(below[c], below[c - wt] + rp[sz(pj[t])]) : below[c];
       }
     }
-    best[sz(j)] = back[C - 1];
-    // with item i forced in: r_i + the best of the others within cap - w_i
+    const std::int64_t best = back[C - 1];
+    L += best;
+    // with item i forced in: r_i + the best of the others within cap - w_i (the items before
+    // it in fwd, those after it in back)
     std::vector<std::int64_t>& sf = shortfall[sz(j)];
     sf.assign(sz(n), -1);
     fwd.assign(C, 0);
-    for (std::size_t t = 0; t <= P; ++t) {
-      // the items of non-positive reduced profit see every positive item (fwd after the last)
-      if (t == P) {
-        for (int i = 0; i < n; ++i) {
-          if (!fits(in, i, j) || rp[sz(i)] > 0) continue;
-          const std::int64_t rest = fwd[static_cast<std::size_t>(cap - in.weights[sz(i)])];
-          sf[sz(i)] = best[sz(j)] - (rp[sz(i)] + rest);
-        }
-        break;
-      }
-      const int i = pos[t];
-      const std::int64_t left = cap - in.weights[sz(i)];
+    for (std::size_t t = 0; t < P; ++t) {
+      const int i = pj[t];
+      const std::size_t wt = static_cast<std::size_t>(in.weights[sz(i)]);
+      const std::size_t left = C - 1 - wt;
       std::int64_t rest = 0;
-      for (std::int64_t c = 0; c <= left; ++c) {
-        rest = std::max(rest, fwd[static_cast<std::size_t>(c)] + back[(t + 1) * C + static_cast<std::size_t>(left - c)]);
+      for (std::size_t c = 0; c <= left; ++c) {
+        rest = std::max(rest, fwd[c] + back[(t + 1) * C + (left - c)]);
       }
-      sf[sz(i)] = best[sz(j)] - (rp[sz(i)] + rest);
-      // fwd over items ..t
-      nxt = fwd;
-      const std::int64_t wt = in.weights[sz(i)];
-      for (std::size_t c = static_cast<std::size_t>(wt); c < C; ++c) {
-        nxt[c] = std::max(nxt[c], fwd[c - static_cast<std::size_t>(wt)] + rp[sz(i)]);
-      }
-      fwd.swap(nxt);
+      sf[sz(i)] = best - (rp[sz(i)] + rest);
+      // fwd over items ..t (a 0-1 update, capacities downwards)
+      for (std::size_t c = C; c-- > wt;) fwd[c] = std::max(fwd[c], fwd[c - wt] + rp[sz(i)]);
     }
-  }
-  // a knapsack of unknown best filling leaves the lagrangian value unknown: fix nothing
-  std::int64_t L = std::accumulate(lam.begin(), lam.end(), std::int64_t{0});
-  for (int j = 0; j < m; ++j) {
-    if (best[sz(j)] < 0) return allowed;
-    L += best[sz(j)];
+    // the items of non-positive reduced profit, against every positive one (fwd is complete)
+    for (int i = 0; i < n; ++i) {
+      if (!fits(in, i, j) || rp[sz(i)] > 0) continue;
+      sf[sz(i)] = best - (rp[sz(i)] + fwd[static_cast<std::size_t>(cap - in.weights[sz(i)])]);
+    }
   }
   const i128 slack = static_cast<i128>(L) - static_cast<i128>(S) * (static_cast<i128>(target) + 1);
   for (int j = 0; j < m; ++j) {
