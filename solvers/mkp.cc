@@ -507,6 +507,38 @@ struct CountBoundScratch {
   std::vector<std::int64_t> g, d, nd, tw, ts, hw, ht, inc;
   DeficitScratch def;
 };
+// "no way": the count bounds' value of an unreachable count (far from overflow when added)
+constexpr std::int64_t kNoCount = std::numeric_limits<std::int64_t>::min() / 4;
+
+// the knapsacks whose per-count values are concave, merged: d[k] = the sum of the k largest
+// of their increments `inc` (sorted here), kNoCount past them; d has K + 1 entries. Returns
+// the largest count reached.
+std::size_t merge_concave(std::vector<std::int64_t>& inc, std::size_t K, std::vector<std::int64_t>& d) {
+  std::sort(inc.begin(), inc.end(), std::greater<>());
+  d.assign(K + 1, kNoCount);
+  d[0] = 0;
+  const std::size_t reach = std::min(K, inc.size());
+  for (std::size_t k = 1; k <= reach; ++k) d[k] = d[k - 1] + inc[k - 1];
+  return reach;
+}
+
+// one more knapsack with per-count values g[0..] (kNoCount: that count impossible) added to
+// d (counts 0..reach reached) by a max-plus convolution up to count K; returns the new reach.
+// `scratch` is overwritten.
+std::size_t add_knapsack_counts(std::vector<std::int64_t>& d, std::size_t reach,
+                                const std::vector<std::int64_t>& g, std::size_t K,
+                                std::vector<std::int64_t>& scratch) {
+  scratch.assign(K + 1, kNoCount);
+  for (std::size_t x = 0; x <= reach; ++x) {
+    if (d[x] == kNoCount) continue;
+    for (std::size_t k = 0; k < g.size() && x + k <= K; ++k) {
+      if (g[k] != kNoCount) scratch[x + k] = std::max(scratch[x + k], d[x] + g[k]);
+    }
+  }
+  d.swap(scratch);
+  return std::min(K, reach + (g.empty() ? 0 : g.size() - 1));
+}
+
 // the largest sum over the knapsacks of phi_j(k_j), sum_j k_j = K, phi_j(k) the best sum of
 // exactly k values v_i = a w_i - (16 - a) max(0, tau - w_i) of items of cand[j] within cap[j]
 // (exact by a DP over count and capacity if it costs at most `budget` cells, else min(a red_j,
@@ -517,7 +549,7 @@ std::int64_t deficit_count_bound(const std::vector<std::int64_t>& w,
                                  const std::vector<std::int64_t>& red, std::size_t kk,
                                  std::int64_t tau, std::int64_t a, std::int64_t budget,
                                  DeficitScratch& sc) {
-  constexpr std::int64_t kNone = std::numeric_limits<std::int64_t>::min() / 4;
+  constexpr std::int64_t kNone = kNoCount;
   const std::size_t m = cand.size();
   auto value = [&](int i) {
     return a * w[sz(i)] - (16 - a) * std::max<std::int64_t>(0, tau - w[sz(i)]);
@@ -547,11 +579,7 @@ std::int64_t deficit_count_bound(const std::vector<std::int64_t>& w,
     }
   }
   // concave increments merge in decreasing order (the first k of them: the best k-item share)
-  std::sort(sc.inc.begin(), sc.inc.end(), std::greater<>());
-  sc.d.assign(kk + 1, kNone);
-  sc.d[0] = 0;
-  std::size_t reach = std::min(kk, sc.inc.size());
-  for (std::size_t k = 1; k <= reach; ++k) sc.d[k] = sc.d[k - 1] + sc.inc[k - 1];
+  std::size_t reach = merge_concave(sc.inc, kk, sc.d);
   for (std::size_t j : exact) {
     const std::size_t km = kmax[j];
     const auto cols = static_cast<std::size_t>(cap[j]) + 1;
@@ -571,15 +599,7 @@ std::int64_t deficit_count_bound(const std::vector<std::int64_t>& w,
     }
     sc.g.assign(km + 1, kNone);
     for (std::size_t k = 0; k <= km; ++k) sc.g[k] = sc.nd[k * cols + cols - 1];
-    sc.conv.assign(kk + 1, kNone);
-    for (std::size_t x = 0; x <= reach; ++x) {
-      if (sc.d[x] == kNone) continue;
-      for (std::size_t k = 0; k <= km && x + k <= kk; ++k) {
-        if (sc.g[k] != kNone) sc.conv[x + k] = std::max(sc.conv[x + k], sc.d[x] + sc.g[k]);
-      }
-    }
-    reach = std::min(kk, reach + km);
-    sc.d.swap(sc.conv);
+    reach = add_knapsack_counts(sc.d, reach, sc.g, kk, sc.conv);
   }
   return sc.d[kk];
 }
@@ -591,7 +611,7 @@ std::int64_t fill_count_bound(const std::vector<std::int64_t>& w, const std::vec
                               const std::vector<std::int64_t>& red, std::int64_t cap_sum,
                               std::int64_t target, std::int64_t exact_budget,
                               std::int64_t deficit_budget, CountBoundScratch& sc) {
-  constexpr std::int64_t kNone = std::numeric_limits<std::int64_t>::min() / 4;
+  constexpr std::int64_t kNone = kNoCount;
   const std::size_t m = cand.size();
   const std::size_t q = items.size();
   // pooled: the K largest weights (hw) and the K smallest losses (ht)
@@ -638,12 +658,8 @@ std::int64_t fill_count_bound(const std::vector<std::int64_t>& w, const std::vec
       fill = next;
     }
   }
-  std::sort(sc.inc.begin(), sc.inc.end(), std::greater<>());
   // d[K]: the largest sum_j G_j(k_j) with sum_j k_j = K, K <= khi
-  sc.d.assign(khi + 1, kNone);
-  sc.d[0] = 0;
-  std::size_t reach = std::min(khi, sc.inc.size());
-  for (std::size_t k = 1; k <= reach; ++k) sc.d[k] = sc.d[k - 1] + sc.inc[k - 1];
+  std::size_t reach = merge_concave(sc.inc, khi, sc.d);
   for (std::size_t j : exact) {
     const std::size_t km = kmax[j];
     // G_j(k) by a bitset per count: bit s of row k set if k items weigh exactly s
@@ -678,15 +694,7 @@ std::int64_t fill_count_bound(const std::vector<std::int64_t>& w, const std::vec
         }
       }
     }
-    sc.nd.assign(khi + 1, kNone);
-    for (std::size_t a = 0; a <= reach; ++a) {
-      if (sc.d[a] == kNone) continue;
-      for (std::size_t k = 0; k <= km && a + k <= khi; ++k) {
-        if (sc.g[k] != kNone) sc.nd[a + k] = std::max(sc.nd[a + k], sc.d[a] + sc.g[k]);
-      }
-    }
-    reach = std::min(khi, reach + km);
-    sc.d.swap(sc.nd);
+    reach = add_knapsack_counts(sc.d, reach, sc.g, khi, sc.nd);
   }
   for (std::size_t k = 1; k <= reach; ++k) {
     if (sc.d[k] == kNone) continue;
