@@ -79,6 +79,17 @@ void validate(const KnapsackInstance& instance);
 // would take over 512 MiB).
 KnapsackResult solve_knapsack_dp(const KnapsackInstance& instance, std::uint64_t max_decision_bits = std::uint64_t{1} << 31);
 
+// The exact 0-1 knapsack of the same items at several capacities at once (instance.capacity is
+// not used): one DP over the largest capacity C, O(n C) time, with n (C + 1) bytes of
+// decisions from which every capacity's best filling is read back. Cheaper than one solve per
+// capacity when the core algorithm's state lists grow long (reduced profits in column
+// generation). Result k is capacity k's (nodes: the cells of the shared table; seconds: the
+// whole call). Throws dta::Error for a malformed instance, a negative capacity, C above 2^26,
+// or a table of more than `max_decision_bytes` cells (items that fit times C + 1).
+std::vector<KnapsackResult> solve_knapsack_dp_capacities(const KnapsackInstance& instance,
+                                                         const std::vector<std::int64_t>& capacities,
+                                                         std::uint64_t max_decision_bytes = std::uint64_t{1} << 28);
+
 // Exact expanding-core algorithm (minknap); stops early on the limits of `options`.
 KnapsackResult solve_knapsack_bb(const KnapsackInstance& instance, const KnapsackOptions& options = {});
 

@@ -109,6 +109,33 @@ TEST_P(KnapsackBruteForce, EverySolverMatchesEnumeration) {
   }
 }
 
+// the DP over several capacities: each capacity's result against enumeration, on the same
+// altered small instances plus a spread of capacities (0, below and above the weight sum,
+// repeated ones, unsorted)
+TEST_P(KnapsackBruteForce, SeveralCapacitiesMatchEnumeration) {
+  Rng rng(derive_seed(11, {static_cast<std::uint64_t>(GetParam())}));
+  for (std::uint64_t s = 1; s <= 600; ++s) {
+    KnapsackInstance kp = small_instance(GetParam(), s, rng);
+    std::int64_t total = 0;
+    for (std::int64_t w : kp.weights) total += w;
+    std::vector<std::int64_t> caps;
+    const int k = 1 + static_cast<int>(rng.uniform_int(5));
+    for (int q = 0; q < k; ++q) caps.push_back(static_cast<std::int64_t>(rng.uniform_int(static_cast<std::uint64_t>(total) + 8)));
+    if (rng.uniform_int(3) == 0) caps.push_back(caps.front());
+    const std::vector<KnapsackResult> res = solve_knapsack_dp_capacities(kp, caps);
+    ASSERT_EQ(caps.size(), res.size());
+    for (std::size_t q = 0; q < caps.size(); ++q) {
+      kp.capacity = caps[q];
+      SCOPED_TRACE(testing::Message() << "seed " << s << " n " << kp.size() << " capacity " << caps[q]);
+      expect_consistent(kp, res[q]);
+      EXPECT_EQ(SolveStatus::Optimal, res[q].status);
+      EXPECT_EQ(brute_force(kp), res[q].value);
+      EXPECT_EQ(res[q].value, res[q].upper_bound);
+    }
+    if (HasFailure()) return;
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Classes, KnapsackBruteForce,
                          ::testing::Values(InstanceClass::Uncorrelated, InstanceClass::WeaklyCorrelated,
                                            InstanceClass::StronglyCorrelated,
@@ -215,6 +242,39 @@ TEST(Knapsack, LargeNumbersDoNotOverflow) {
   const KnapsackResult r = solve_knapsack(kp);
   expect_consistent(kp, r);
   EXPECT_EQ(big / 2 + big / 4, r.value);
+}
+
+// no capacities, no items, and every item forced (weight 0) or useless (profit 0)
+TEST(Knapsack, SeveralCapacitiesDegenerate) {
+  const KnapsackInstance kp{.profits = {5, 0, 3}, .weights = {0, 2, 4}, .capacity = 0};
+  EXPECT_TRUE(solve_knapsack_dp_capacities(kp, {}).empty());
+  const std::vector<KnapsackResult> res = solve_knapsack_dp_capacities(kp, {0, 3, 4, 100});
+  ASSERT_EQ(4U, res.size());
+  EXPECT_EQ(std::vector<int>{0}, res[0].selected);
+  EXPECT_EQ(5, res[1].value);
+  EXPECT_EQ((std::vector<int>{0, 2}), res[2].selected);
+  EXPECT_EQ(8, res[3].value);
+  const std::vector<KnapsackResult> none = solve_knapsack_dp_capacities(KnapsackInstance{}, {0, 7});
+  ASSERT_EQ(2U, none.size());
+  EXPECT_EQ(0, none[1].value);
+  EXPECT_TRUE(none[1].selected.empty());
+}
+
+// a negative capacity, a malformed instance and a table over the cell limit are refused
+TEST(Knapsack, SeveralCapacitiesBadInputThrows) {
+  const KnapsackInstance kp{.profits = {5, 4}, .weights = {3, 2}, .capacity = 0};
+  EXPECT_THROW(solve_knapsack_dp_capacities(kp, {4, -1}), Error);
+  const KnapsackInstance bad{.profits = {5}, .weights = {3, 2}, .capacity = 0};
+  EXPECT_THROW(solve_knapsack_dp_capacities(bad, {4}), Error);
+  // 2 items by the capacities 0..4: 10 cells; up to 100 the table stops at the weight sum 5
+  EXPECT_NO_THROW(solve_knapsack_dp_capacities(kp, {4}, 10));
+  EXPECT_THROW(solve_knapsack_dp_capacities(kp, {4}, 9), Error);
+  EXPECT_NO_THROW(solve_knapsack_dp_capacities(kp, {100}, 12));
+  EXPECT_THROW(solve_knapsack_dp_capacities(kp, {100}, 11), Error);
+  // a capacity row above 2^26 (the capacity counts only up to the weight sum)
+  EXPECT_NO_THROW(solve_knapsack_dp_capacities(kp, {std::int64_t{1} << 40}));
+  const KnapsackInstance heavy{.profits = {1, 1}, .weights = {std::int64_t{1} << 30, std::int64_t{1} << 30}, .capacity = 0};
+  EXPECT_THROW(solve_knapsack_dp_capacities(heavy, {std::int64_t{1} << 40}), Error);
 }
 
 TEST(Knapsack, InvalidInstancesAndOptionsThrow) {
