@@ -1449,6 +1449,7 @@ std::int64_t Search::dantzig_wolfe() {
     if (!mkp_is_feasible(sub, start[0])) start.clear();
     DwOptions o;
     o.max_rounds = opt_.dw_root_rounds;
+    o.pricing = opt_.dw_pricing;
     o.target = best_value - value_;
     if (opt_.time_limit_seconds > 0) {
       o.time_limit_seconds = std::max(1e-3, opt_.time_limit_seconds - seconds_since(start_));

@@ -97,6 +97,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "solvers/mkp_dw.h"
 #include "solvers/problems.h"
 
 namespace dta::solvers {
@@ -141,6 +142,8 @@ struct MkpOptions {
   // knapsack) pairs of no solution better than the incumbent are closed for the whole search,
   // and the column generation runs again on the rest (at most 3 passes)
   bool dw_fixing = true;
+  // how its pricing knapsacks are solved (DwPricing of mkp_dw.h)
+  DwPricing dw_pricing = DwPricing::Auto;
   // subgradient iterations at the nodes when the root's column generation converged: its
   // multipliers are then kept, and with 1 a child reuses every lagrangian knapsack of its
   // parent whose residual and chosen items it still has

@@ -8,7 +8,8 @@
 //   mkp_benchmark --grid=few  [--seeds=3]  [--time-limit=60]
 // (restrict a table with --class=unc --cap=sim --n=20 --m=10; --lr-node=K sets the lagrangian
 // iterations per node, --lr-node-dw=K those after a converged root column generation,
-// --dw-rounds=K its rounds (0: off), --no-dw-fixing turns its reduced-cost fixing off;
+// --dw-rounds=K its rounds (0: off), --no-dw-fixing turns its reduced-cost fixing off,
+// --dw-pricing=auto|core|dp how its pricing knapsacks are solved (DwPricing);
 // --verbose prints a line per instance; --dump=DIR writes every instance into DIR as
 // CLASS-CAP-N-M-SEED.mkp)
 // Instances come from the shared generator (instance_generator.h), range R = 1000.
@@ -94,6 +95,7 @@ struct GridFilter {
   int lr_node_dw = -1;   // the same after a converged root column generation (-1: default)
   int dw_rounds = -1;    // column generation rounds at the root (-1: default, 0: off)
   bool dw_fixing = true;  // reduced-cost fixing after the root's column generation
+  dta::solvers::DwPricing dw_pricing = dta::solvers::DwPricing::Auto;  // its pricing knapsacks
   bool verbose = false;  // one line per instance: seed, value, bound, nodes, seconds
   std::string dump;      // folder to write each instance into (CLASS-CAP-N-M-SEED.mkp), or empty
 };
@@ -143,6 +145,7 @@ int run_grid(const std::string& which, int seeds, double time_limit, const GridF
             if (filter.lr_node_dw >= 0) o.lagrangian_node_iterations_dw = filter.lr_node_dw;
             if (filter.dw_rounds >= 0) o.dw_root_rounds = filter.dw_rounds;
             o.dw_fixing = filter.dw_fixing;
+            o.dw_pricing = filter.dw_pricing;
             const std::clock_t c0 = std::clock();
             const auto r = dta::solvers::solve_mkp(in, o);
             cpu.push_back(static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC);
@@ -209,6 +212,18 @@ int main(int argc, char** argv) {
       filter.dw_rounds = std::atoi(argv[i] + 12);
     } else if (std::strcmp(argv[i], "--no-dw-fixing") == 0) {
       filter.dw_fixing = false;
+    } else if (std::strncmp(argv[i], "--dw-pricing=", 13) == 0) {
+      const std::string v = argv[i] + 13;
+      if (v == "auto") {
+        filter.dw_pricing = dta::solvers::DwPricing::Auto;
+      } else if (v == "core") {
+        filter.dw_pricing = dta::solvers::DwPricing::Core;
+      } else if (v == "dp") {
+        filter.dw_pricing = dta::solvers::DwPricing::Dp;
+      } else {
+        std::fprintf(stderr, "--dw-pricing must be auto, core or dp, got '%s'\n", v.c_str());
+        return 2;
+      }
     } else if (std::strncmp(argv[i], "--dump=", 7) == 0) {
       filter.dump = argv[i] + 7;
     } else if (std::strcmp(argv[i], "--verbose") == 0) {

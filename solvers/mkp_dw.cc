@@ -49,6 +49,45 @@ int twin_of(const MkpInstance& in, int j) {
   return -1;
 }
 
+// pricing by one DP over capacity for a whole group of knapsacks: at most this many cells
+// (bytes of decisions), and taken once the expanding core's states of a round, each costing
+// about kCoreStateCost DP cells of time, outnumber the table (measured on iscor n = 100,
+// m = 10: 6 ns a state, 0.6 ns a cell without AVX2, 0.2 with it)
+constexpr std::int64_t kPricingCells = std::int64_t{1} << 24;
+constexpr std::int64_t kCoreStateCost = 8;
+
+// per knapsack, its group: the largest knapsack g such that the items that fit this one
+// (fits) are exactly the items that fit g and are no heavier than its capacity. A group's
+// knapsacks then differ only in capacity, so one DP over g's capacity serves them all (an item
+// heavier than a capacity never enters a filling within it). Without restrictions, or with
+// the restrictions of "fits the residual capacity" only, every knapsack is in one group.
+std::vector<int> same_items_groups(const MkpInstance& in) {
+  const int m = in.knapsacks();
+  std::vector<int> order(sz(m));
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return in.capacities[sz(a)] > in.capacities[sz(b)]; });
+  std::vector<int> group(sz(m), -1);
+  std::vector<int> heads;  // the first (largest) knapsack of every group so far
+  for (int j : order) {
+    for (int g : heads) {
+      bool same = true;
+      for (int i = 0; i < in.items() && same; ++i) {
+        if (in.weights[sz(i)] <= in.capacities[sz(j)]) same = fits(in, i, j) == fits(in, i, g);
+      }
+      if (same) {
+        group[sz(j)] = g;
+        break;
+      }
+    }
+    if (group[sz(j)] < 0) {
+      group[sz(j)] = j;
+      heads.push_back(j);
+    }
+  }
+  return group;
+}
+
 // the master LP: one row per item, then one per knapsack, all <= 1; maximised
 class Master {
  public:
@@ -141,35 +180,90 @@ DwResult mkp_dw_bound(const MkpInstance& in, const std::vector<std::vector<int>>
   std::vector<int> twin(sz(m));
   for (int j = 0; j < m; ++j) twin[sz(j)] = twin_of(in, j);
 
-  // the lagrangian value of the multipliers lam (scaled), with each knapsack's best filling
+  // the lagrangian value of the multipliers lam (scaled), with each knapsack's best filling.
+  // Per group of knapsacks that may take the same items, the fillings come either from one
+  // solve_knapsack per knapsack (the expanding core) or from one DP over the group's largest
+  // capacity for all of them; the DP is taken once the core's states of the group's last round
+  // cost more than its table. (At reduced profits near the optimal multipliers many fillings
+  // are nearly as good, the core's state lists grow long and the DP wins; at the first rounds
+  // the core is far cheaper.)
+  const std::vector<int> group = same_items_groups(in);
+  std::vector<std::int64_t> core_states(sz(m), -1);  // per group: the last round's (-1: none yet)
   std::vector<std::vector<int>> best_sel(sz(m));
   KnapsackInstance kp;
   std::vector<int> kp_items;
-  auto lagrangian = [&](const std::vector<std::int64_t>& lam) {
-    std::int64_t ub = std::accumulate(lam.begin(), lam.end(), std::int64_t{0});
+  std::vector<int> members;
+  std::vector<std::int64_t> caps;
+  auto price_group = [&](int g, const std::vector<std::int64_t>& lam) {
+    members.clear();
+    caps.clear();
     for (int j = 0; j < m; ++j) {
+      if (group[sz(j)] != g) continue;
+      members.push_back(j);
+      caps.push_back(in.capacities[sz(j)]);
+    }
+    const std::int64_t largest = *std::max_element(caps.begin(), caps.end());
+    kp.profits.clear();
+    kp.weights.clear();
+    kp_items.clear();
+    std::int64_t weight_sum = 0;
+    for (int i = 0; i < n; ++i) {
+      const std::int64_t rp = S * in.profits[sz(i)] - lam[sz(i)];
+      if (rp > 0 && fits(in, i, g)) {
+        kp.profits.push_back(rp);
+        kp.weights.push_back(in.weights[sz(i)]);
+        kp_items.push_back(i);
+        weight_sum += in.weights[sz(i)];
+      }
+    }
+    const i128 cells = static_cast<i128>(kp_items.size()) * (static_cast<i128>(std::min(largest, weight_sum)) + 1);
+    const bool dp_cheaper = core_states[sz(g)] >= 0 && static_cast<i128>(core_states[sz(g)]) * kCoreStateCost > cells;
+    if (cells <= static_cast<i128>(kPricingCells) &&
+        (options.pricing == DwPricing::Dp || (options.pricing == DwPricing::Auto && dp_cheaper))) {
+      ++r.dp_pricings;
+      const std::vector<KnapsackResult> res = solve_knapsack_dp_capacities(kp, caps, kPricingCells);
+      for (std::size_t k = 0; k < members.size(); ++k) {
+        std::vector<int>& sel = best_sel[sz(members[k])];
+        sel.clear();
+        for (int t : res[k].selected) sel.push_back(kp_items[sz(t)]);
+      }
+      return;
+    }
+    std::int64_t states = 0;
+    for (int j : members) {
       std::vector<int>& sel = best_sel[sz(j)];
       if (twin[sz(j)] >= 0) {
         sel = best_sel[sz(twin[sz(j)])];
-      } else {
-        kp.profits.clear();
-        kp.weights.clear();
-        kp_items.clear();
-        kp.capacity = in.capacities[sz(j)];
-        for (int i = 0; i < n; ++i) {
-          const std::int64_t rp = S * in.profits[sz(i)] - lam[sz(i)];
-          if (rp > 0 && fits(in, i, j)) {
-            kp.profits.push_back(rp);
-            kp.weights.push_back(in.weights[sz(i)]);
-            kp_items.push_back(i);
-          }
-        }
-        sel.clear();
-        if (!kp_items.empty()) {
-          for (int t : solve_knapsack(kp).selected) sel.push_back(kp_items[sz(t)]);
+        continue;
+      }
+      kp.profits.clear();
+      kp.weights.clear();
+      kp_items.clear();
+      kp.capacity = in.capacities[sz(j)];
+      for (int i = 0; i < n; ++i) {
+        const std::int64_t rp = S * in.profits[sz(i)] - lam[sz(i)];
+        if (rp > 0 && fits(in, i, j)) {
+          kp.profits.push_back(rp);
+          kp.weights.push_back(in.weights[sz(i)]);
+          kp_items.push_back(i);
         }
       }
-      for (int i : sel) ub += S * in.profits[sz(i)] - lam[sz(i)];
+      sel.clear();
+      if (!kp_items.empty()) {
+        const KnapsackResult res = solve_knapsack(kp);
+        states += res.nodes;
+        for (int t : res.selected) sel.push_back(kp_items[sz(t)]);
+      }
+    }
+    core_states[sz(g)] = states;
+  };
+  auto lagrangian = [&](const std::vector<std::int64_t>& lam) {
+    std::int64_t ub = std::accumulate(lam.begin(), lam.end(), std::int64_t{0});
+    for (int g = 0; g < m; ++g) {
+      if (group[sz(g)] == g) price_group(g, lam);
+    }
+    for (int j = 0; j < m; ++j) {
+      for (int i : best_sel[sz(j)]) ub += S * in.profits[sz(i)] - lam[sz(i)];
     }
     return ub;
   };
@@ -260,61 +354,76 @@ std::vector<std::vector<bool>> mkp_dw_fixing(const MkpInstance& in, const DwResu
   std::vector<std::int64_t> rp(sz(n));
   for (int i = 0; i < n; ++i) rp[sz(i)] = S * in.profits[sz(i)] - lam[sz(i)];
   // L(lambda) is recomputed from the same DPs (it is dw.scaled_value when dw came from
-  // mkp_dw_bound); one knapsack whose table exceeds the budget leaves it unknown: nothing is
-  // fixed, and no DP is run (checked first)
-  std::vector<std::vector<int>> pos(sz(m));  // per knapsack: the items of positive reduced profit that fit
-  for (int j = 0; j < m; ++j) {
+  // mkp_dw_bound). The knapsacks of a group (same_items_groups) share the table of its head,
+  // the largest of them, read at c <= c_j. One knapsack whose table would exceed the budget
+  // leaves L(lambda) unknown: nothing is fixed, and no DP is run (checked first; the head's
+  // table is the largest of its group).
+  const std::vector<int> group = same_items_groups(in);
+  std::vector<std::vector<int>> pos(sz(m));  // per head: the items of positive reduced profit that fit it
+  for (int g = 0; g < m; ++g) {
+    if (group[sz(g)] != g) continue;
     for (int i = 0; i < n; ++i) {
-      if (fits(in, i, j) && rp[sz(i)] > 0) pos[sz(j)].push_back(i);
+      if (fits(in, i, g) && rp[sz(i)] > 0) pos[sz(g)].push_back(i);
     }
     // (compared in 128 bits: a capacity near 2^63 must not wrap the count)
-    const i128 cells =
-        (static_cast<i128>(pos[sz(j)].size()) + 1) * (static_cast<i128>(in.capacities[sz(j)]) + 1);
+    const i128 cells = (static_cast<i128>(pos[sz(g)].size()) + 1) * (static_cast<i128>(in.capacities[sz(g)]) + 1);
     if (cells > static_cast<i128>(cell_budget)) return allowed;
   }
   std::int64_t L = std::accumulate(lam.begin(), lam.end(), std::int64_t{0});
-  std::vector<std::int64_t> back;  // back[t * (c_j + 1) + c]: positive items t.. within c
+  std::vector<std::int64_t> back;  // back[t * (C + 1) + c]: positive items t.. within c
   std::vector<std::int64_t> fwd;   // positive items ..t-1 within c
   std::vector<std::vector<std::int64_t>> shortfall(sz(m));  // per knapsack, per item (-1: fits not)
-  for (int j = 0; j < m; ++j) {
-    const std::int64_t cap = in.capacities[sz(j)];
-    const std::vector<int>& pj = pos[sz(j)];
-    const std::size_t P = pj.size();
-    const std::size_t C = static_cast<std::size_t>(cap) + 1;
+  std::vector<std::int64_t> best(sz(m), 0);                 // per knapsack: its best filling
+  std::vector<int> members;
+  for (int g = 0; g < m; ++g) {
+    if (group[sz(g)] != g) continue;
+    members.clear();
+    for (int j = 0; j < m; ++j) {
+      if (group[sz(j)] == g) members.push_back(j);
+    }
+    const std::vector<int>& pg = pos[sz(g)];
+    const std::size_t P = pg.size();
+    const std::size_t C = static_cast<std::size_t>(in.capacities[sz(g)]) + 1;
     back.resize((P + 1) * C);
     std::fill(back.begin() + static_cast<std::ptrdiff_t>(P * C),
               back.begin() + static_cast<std::ptrdiff_t>((P + 1) * C), 0);
     for (std::size_t t = P; t-- > 0;) {
-      const std::size_t wt = static_cast<std::size_t>(in.weights[sz(pj[t])]);
+      const std::size_t wt = static_cast<std::size_t>(in.weights[sz(pg[t])]);
       const std::int64_t* below = &back[(t + 1) * C];
       std::int64_t* row = &back[t * C];
       for (std::size_t c = 0; c < C; ++c) {
-        row[c] = c >= wt ? std::max(below[c], below[c - wt] + rp[sz(pj[t])]) : below[c];
+        row[c] = c >= wt ? std::max(below[c], below[c - wt] + rp[sz(pg[t])]) : below[c];
       }
     }
-    const std::int64_t best = back[C - 1];
-    L += best;
-    // with item i forced in: r_i + the best of the others within cap - w_i (the items before
-    // it in fwd, those after it in back)
-    std::vector<std::int64_t>& sf = shortfall[sz(j)];
-    sf.assign(sz(n), -1);
+    for (int j : members) {
+      best[sz(j)] = back[static_cast<std::size_t>(in.capacities[sz(j)])];
+      L += best[sz(j)];
+      shortfall[sz(j)].assign(sz(n), -1);
+    }
+    // with item i forced into j: r_i + the best of the others within c_j - w_i (the items
+    // before it in fwd, those after it in back)
     fwd.assign(C, 0);
     for (std::size_t t = 0; t < P; ++t) {
-      const int i = pj[t];
+      const int i = pg[t];
       const std::size_t wt = static_cast<std::size_t>(in.weights[sz(i)]);
-      const std::size_t left = C - 1 - wt;
-      std::int64_t rest = 0;
-      for (std::size_t c = 0; c <= left; ++c) {
-        rest = std::max(rest, fwd[c] + back[(t + 1) * C + (left - c)]);
+      const std::int64_t* after = &back[(t + 1) * C];
+      for (int j : members) {
+        if (in.weights[sz(i)] > in.capacities[sz(j)]) continue;
+        const std::size_t left = static_cast<std::size_t>(in.capacities[sz(j)]) - wt;
+        std::int64_t rest = 0;
+        for (std::size_t c = 0; c <= left; ++c) rest = std::max(rest, fwd[c] + after[left - c]);
+        shortfall[sz(j)][sz(i)] = best[sz(j)] - (rp[sz(i)] + rest);
       }
-      sf[sz(i)] = best - (rp[sz(i)] + rest);
       // fwd over items ..t (a 0-1 update, capacities downwards)
       for (std::size_t c = C; c-- > wt;) fwd[c] = std::max(fwd[c], fwd[c - wt] + rp[sz(i)]);
     }
     // the items of non-positive reduced profit, against every positive one (fwd is complete)
-    for (int i = 0; i < n; ++i) {
-      if (!fits(in, i, j) || rp[sz(i)] > 0) continue;
-      sf[sz(i)] = best - (rp[sz(i)] + fwd[static_cast<std::size_t>(cap - in.weights[sz(i)])]);
+    for (int j : members) {
+      for (int i = 0; i < n; ++i) {
+        if (!fits(in, i, j) || rp[sz(i)] > 0) continue;
+        shortfall[sz(j)][sz(i)] =
+            best[sz(j)] - (rp[sz(i)] + fwd[static_cast<std::size_t>(in.capacities[sz(j)] - in.weights[sz(i)])]);
+      }
     }
   }
   const i128 slack = static_cast<i128>(L) - static_cast<i128>(S) * (static_cast<i128>(target) + 1);

@@ -55,8 +55,15 @@ struct DwColumn {
   std::int64_t weight = 0;  // sum of their weights
 };
 
+// how the pricing knapsacks are solved: solve_knapsack (the expanding core) per knapsack, one
+// DP over capacity shared by the knapsacks that may take the same items
+// (solve_knapsack_dp_capacities, while its table has at most 2^24 cells), or Auto: the core
+// until its states of a round cost more than the DP's table would (see mkp_dw.cc)
+enum class DwPricing { Auto, Core, Dp };
+
 struct DwOptions {
   int max_rounds = 100;             // pricing rounds (master solves) at most
+  DwPricing pricing = DwPricing::Auto;
   double time_limit_seconds = 0.0;  // wall time, seconds (0: no limit)
   // stop as soon as the bound is at most this (an incumbent's value: nothing more to prove)
   std::int64_t target = std::numeric_limits<std::int64_t>::min();
@@ -72,6 +79,7 @@ struct DwResult {
   // further rounds could not lower the integer bound (lp_value may still be below the DW bound)
   bool attained = false;
   int rounds = 0;           // pricing rounds run
+  int dp_pricings = 0;      // group pricings (one per round and group of knapsacks) by the DP
   std::int64_t scale = 1;   // multipliers are in units of 1 / scale of a profit
   std::vector<std::int64_t> multipliers;  // per item, scale * lambda_i of `bound`
   std::int64_t scaled_value = 0;          // scale * L(lambda) at those multipliers (exact)
@@ -92,12 +100,13 @@ DwResult mkp_dw_bound(const MkpInstance& instance, const std::vector<std::vector
 //   value = L(lambda) - sum_j delta_j - sum of lambda_i over the items it leaves out,
 // delta_j = (best filling of j at reduced profits p - lambda) - (p - lambda)(S_j) >= 0. So a
 // pair whose best filling of j containing i falls short of j's best by more than
-// L(lambda) - (target + 1) is in no such solution. Per knapsack one DP over capacity for the
-// items of positive reduced profit, kept backward (B_t(c): items t.. within c) and rolled
-// forward, gives every item's best filling with it in O(n c_j) time and memory. If one
-// knapsack's table would exceed `cell_budget` cells, L(lambda) is not known and nothing is
-// fixed; nor is anything with multipliers of the wrong size or a negative one. Returns
-// allowed[i][j] (false: fixed out; also false where i may not go into j or does not fit).
+// L(lambda) - (target + 1) is in no such solution. One DP over capacity for the items of
+// positive reduced profit, kept backward (B_t(c): items t.. within c) and rolled forward, gives
+// every item's best filling with it in O(n c_j) time per knapsack. Knapsacks that may take the
+// same items share the table of the largest of them (O(n max c_j) memory). If one knapsack's
+// table would exceed `cell_budget` cells, L(lambda) is not known and nothing is fixed; nor is
+// anything with multipliers of the wrong size or a negative one. Returns allowed[i][j] (false:
+// fixed out; also false where i may not go into j or does not fit).
 std::vector<std::vector<bool>> mkp_dw_fixing(const MkpInstance& instance, const DwResult& dw,
                                              std::int64_t target, std::int64_t cell_budget);
 

@@ -311,6 +311,66 @@ TEST(MkpDw, RandomSmallAgainstBruteForce) {
   EXPECT_GT(below_surrogate, cases / 20);
 }
 
+// the pricing by the shared DP and by the expanding core, forced, on the same small random
+// instances: every invariant under each, no DP pricing under Core and some under Dp, and where
+// both converged the same master value (the DW bound, up to Clp's tolerance)
+TEST(MkpDw, DpAndCorePricingAgainstBruteForce) {
+  Rng rng(20261212);
+  const int cases = dta::testing_support::scaled_cases(1000, 60);
+  int converged = 0, both = 0;
+  for (int t = 0; t < cases; ++t) {
+    const int n = 1 + static_cast<int>(rng.uniform_int(10));
+    const int m = 1 + static_cast<int>(rng.uniform_int(4));
+    const MkpInstance in = random_instance(rng, n, m, t % 6, (t / 6) % 2 == 1);
+    const std::int64_t opt = solve_mkp_dp(in).value;
+    const std::vector<std::vector<int>> start = {mkp_heuristic(in).assignment};
+    const std::string label = "instance " + std::to_string(t);
+    DwOptions core_o, dp_o;
+    core_o.pricing = DwPricing::Core;
+    dp_o.pricing = DwPricing::Dp;
+    const DwResult core = mkp_dw_bound(in, start, core_o);
+    const DwResult dp = mkp_dw_bound(in, start, dp_o);
+    check_dw(in, start, opt, core, label + " core pricing", converged);
+    check_dw(in, start, opt, dp, label + " dp pricing", converged);
+    EXPECT_EQ(0, core.dp_pricings) << label;
+    if (dp.rounds > 0) {
+      EXPECT_GT(dp.dp_pricings, 0) << label;
+    }
+    if (core.converged && dp.converged) {
+      ++both;
+      EXPECT_NEAR(core.lp_value, dp.lp_value, 2 * lp_slack(in) + 1e-6) << label;
+    }
+    if (testing::Test::HasFailure()) return;
+  }
+  EXPECT_GT(both, cases / 2);
+}
+
+// on an inverse strongly correlated instance of 100 items and 10 dissimilar knapsacks the
+// core's state lists grow long near the optimal multipliers, and the default pricing moves to
+// the DP; both bounds stay above the optimum (27466, proven by solve_mkp)
+TEST(MkpDw, AutoPricingMovesToTheDp) {
+  GeneratorOptions g;
+  g.instance_class = InstanceClass::InverseStronglyCorrelated;
+  g.capacities = CapacityKind::Dissimilar;
+  g.n = 100;
+  g.m = 10;
+  g.seed = 8;
+  const MkpInstance in = generate_mkp(g);
+  const std::vector<std::vector<int>> start = {mkp_heuristic(in).assignment};
+  const DwResult automatic = mkp_dw_bound(in, start);
+  DwOptions core_o;
+  core_o.pricing = DwPricing::Core;
+  const DwResult core = mkp_dw_bound(in, start, core_o);
+  EXPECT_GT(automatic.dp_pricings, 0);
+  EXPECT_LT(automatic.dp_pricings, automatic.rounds + 1);  // one group: at most one per round
+  EXPECT_EQ(0, core.dp_pricings);
+  EXPECT_GE(automatic.bound, 27466);
+  EXPECT_GE(core.bound, 27466);
+  // both stop with the bound at the floor of their master value, 27469
+  EXPECT_EQ(27469, automatic.bound);
+  EXPECT_EQ(27469, core.bound);
+}
+
 // the standard classes of the generator, on 8 to 10 items
 TEST(MkpDw, GeneratedClassesAgainstBruteForce) {
   int converged = 0;
