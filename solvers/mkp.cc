@@ -430,9 +430,23 @@ void local_improve(const Core& c, std::vector<int>& bin, std::vector<std::int64_
         changed = true;
         continue;
       }
-      // move an item a out of knapsack j into another knapsack, then insert u into j
+      // move an item a out of knapsack j into another knapsack, then insert u into j: a needs
+      // w_a >= w_u - res_j and room elsewhere, w_a <= the largest other residual; when no
+      // knapsack leaves such a window, no item is tried
       bool done = false;
-      for (int a = 0; a < c.n && !done; ++a) {
+      int top = -1;  // the largest residual's knapsack, then the second largest residual
+      std::int64_t second = -1;
+      for (int j = 0; j < c.m; ++j) {
+        if (top < 0 || res[sz(j)] > res[sz(top)]) {
+          if (top >= 0) second = res[sz(top)];
+          top = j;
+        } else {
+          second = std::max(second, res[sz(j)]);
+        }
+      }
+      bool window = false;
+      for (int j = 0; j < c.m && !window; ++j) window = wu - res[sz(j)] <= (j == top ? second : res[sz(top)]);
+      for (int a = 0; a < c.n && !done && window; ++a) {
         const int j = bin[sz(a)];
         if (j < 0 || !c.allowed(u, j) || res[sz(j)] + c.w[sz(a)] < wu) continue;
         for (int j2 = 0; j2 < c.m; ++j2) {
