@@ -24,7 +24,10 @@
 //
 // Complexity: per round one simplex solve on n + m rows and m 0-1 knapsacks over the items
 // that fit each knapsack; 10 to 30 rounds at n = 100, m = 10 (twin knapsacks, with the same
-// capacity and the same allowed items, are priced once).
+// capacity and the same allowed items, are priced once). Knapsacks that differ only in
+// capacity are priced together by one DP over the largest capacity once the expanding core
+// would cost more (DwPricing): near the optimal multipliers the reduced profits are nearly
+// tied and the core's state lists grow long.
 //
 // Usage:
 //   dta::solvers::MkpInstance mkp{.profits = {6, 5, 4}, .weights = {4, 3, 2},
