@@ -1848,10 +1848,50 @@ void Search::run_knapsacks() {
     int stage = 0;           // 0: first child next, 1: second child next, 2: done
     std::size_t trail = 0;   // trail_ size before this node's reductions
     std::int64_t bound = 0;  // bound of this node
+    int position = 0;        // the knapsack's position in kord_
     std::vector<std::int64_t> lam;  // lagrangian multipliers reached here (may be empty)
     LrCache cache;                  // its lagrangian knapsacks (when evaluated in one iteration)
   };
   std::vector<KFrame> st;
+  // filling dominance (bin completion's, on the path): the knapsack j at a position from the
+  // deepest frame's up to `end` is closed with its filling F final. If an item i left out of j
+  // by a frame of j (second child) and an item b put into j by a later frame (first child)
+  // have w_b <= w_i, p_b <= p_i, and i fits in place of b (w(F) - w_b + w_i <= c_j), then every
+  // solution S of this subtree is matched by S' = S with i and b exchanged (b where S has i, or
+  // nowhere): S' is feasible (b may go wherever i may: checked), worth at least S, and in the
+  // first child of i's frame, searched before. No item, or a pair of items put in after i's
+  // frame, is tried in place of b too.
+  auto closed_filling_dominated = [&](const std::vector<KFrame>& path, int end) {
+    const std::size_t d = path.size();
+    for (int q = path.back().position; q < end; ++q) {
+      const int j = kord_[sz(q)];
+      for (std::size_t a = 0; a < d; ++a) {
+        if (path[a].bin != j || path[a].stage != 2) continue;
+        const int i = path[a].item;
+        auto exchangeable = [&](std::int64_t w, std::int64_t p, int b1, int b2) {
+          if (w > c_.w[sz(i)] || p > c_.p[sz(i)] || res_[sz(j)] + w < c_.w[sz(i)]) return false;
+          for (int k = 0; k < c_.m && b1 >= 0; ++k) {
+            if (kpos_[sz(k)] < end || !c_.allowed(i, k)) continue;
+            if (!c_.allowed(b1, k) || (b2 >= 0 && !c_.allowed(b2, k))) return false;
+          }
+          return true;
+        };
+        // (no b at all: i fits the residual j is closed with, and moves there)
+        if (exchangeable(0, 0, -1, -1)) return true;
+        for (std::size_t e = a + 1; e < d; ++e) {
+          if (path[e].bin != j || path[e].stage != 1) continue;
+          const int b = path[e].item;
+          if (exchangeable(c_.w[sz(b)], c_.p[sz(b)], b, -1)) return true;
+          for (std::size_t g = e + 1; g < d; ++g) {
+            if (path[g].bin != j || path[g].stage != 1) continue;
+            const int b2 = path[g].item;
+            if (exchangeable(c_.w[sz(b)] + c_.w[sz(b2)], c_.p[sz(b)] + c_.p[sz(b2)], b, b2)) return true;
+          }
+        }
+      }
+    }
+    return false;
+  };
   std::vector<int> items;
   KnapsackInstance kp;
   // evaluate the node of the current state; push it if it must be branched on
@@ -1868,13 +1908,18 @@ void Search::run_knapsacks() {
     lam_.clear();
     reduce_items(b);
     const int t = first_open_position();
-    if (t >= c_.m) {
-      // every item left was reduced away: the incumbent is the best of this subtree
-      consider(bin_, value_);
+    // the knapsacks closed since the parent's (positions from the parent's up to t): a closed
+    // filling that an item left out of it would improve is dominated, and so is the subtree
+    const bool dominated = opt_.dominance && !st.empty() && t > st.back().position &&
+                           closed_filling_dominated(st, std::min(t, c_.m));
+    if (t >= c_.m || dominated) {
+      // (or every item left was reduced away: the incumbent is the best of this subtree)
+      if (!dominated) consider(bin_, value_);
       for (std::size_t q = f.trail; q < trail_.size(); ++q) used_[sz(trail_[q])] = 0;
       trail_.resize(f.trail);
       return;
     }
+    f.position = t;
     const int j = kord_[sz(t)];
     // the item to branch on: the most efficient one of the best filling of knapsack j alone
     // that may enter j. That filling ignores the root's reduced-cost fixing (which closes

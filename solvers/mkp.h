@@ -67,7 +67,11 @@
 //   kept out of part of that run: a solution with the item in one of them maps onto one with
 //   it in the first). The bound test of Martello & Toth removes from the subtree every item
 //   past the surrogate's break item that, forced in, cannot lift the Dantzig bound above the
-//   incumbent.
+//   incumbent. Filling dominance (after bin completion's, Fukunaga & Korf 2007): when a
+//   knapsack closes, if an item kept out of it on the path is at least as heavy and as
+//   profitable as one of the items (or two) put in after it, and fits in their place, the
+//   subtree is pruned: exchanging them maps each of its solutions onto one at least as good
+//   in the branch that put the item in, searched before.
 //   Branching on items (MkpSearch::Items): in order of decreasing efficiency item k goes into
 //   a knapsack it is allowed in and fits, or is left out. Symmetry: knapsacks with the same
 //   residual capacity and the same allowed items are interchangeable; only one is tried.
@@ -121,7 +125,9 @@ struct MkpOptions {
   // try only one of interchangeable knapsacks (same residual capacity, same allowed items)
   bool symmetry = true;
   // dominance: item search, path dominance against the last 128 items left out on the path;
-  // bin completion, subsets with a replaceable item or pair
+  // bin completion, subsets with a replaceable item or pair; knapsack search, a closed
+  // knapsack's filling in which an item the path left out of it could replace one or two of
+  // its items (or fill its residual)
   bool dominance = true;
   MkpSearch search = MkpSearch::Auto;  // how to branch
   bool bound_and_bound = true;         // try to split every surrogate solution into the knapsacks

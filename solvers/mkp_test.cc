@@ -370,6 +370,52 @@ TEST(Mkp, KnapsackSearchAgainstDp) {
   }
 }
 
+// the knapsack search's filling dominance (a closed knapsack's filling improved by an item the
+// path left out of it) against the search without it, and both against the subset DP on 13 and
+// 14 items: the same optimum, never more nodes with it (it only prunes subtrees whose best is
+// matched in one searched before), and fewer over the set (it fires)
+TEST(Mkp, KnapsackSearchFillingDominance) {
+  std::int64_t nodes_with = 0, nodes_without = 0;
+  for (InstanceClass cls : {InstanceClass::Uncorrelated, InstanceClass::WeaklyCorrelated,
+                            InstanceClass::StronglyCorrelated, InstanceClass::InverseStronglyCorrelated,
+                            InstanceClass::SubsetSum}) {
+    for (CapacityKind cap : {CapacityKind::Similar, CapacityKind::Dissimilar}) {
+      for (int n : {14, 20}) {
+        for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+          GeneratorOptions g;
+          g.instance_class = cls;
+          g.capacities = cap;
+          g.n = n;
+          g.m = seed % 2 == 0 ? 3 : 5;
+          g.range = 100;
+          g.allow_probability = seed >= 5 ? 0.7 : 1.0;
+          g.seed = seed;
+          const MkpInstance in = generate_mkp(g);
+          MkpOptions with, without;
+          with.search = without.search = MkpSearch::Knapsacks;
+          without.dominance = false;
+          const MkpResult a = solve_mkp(in, with);
+          const MkpResult b = solve_mkp(in, without);
+          const std::string label = std::string(to_string(cls)) + " " + std::string(to_string(cap)) +
+                                    " n " + std::to_string(n) + " seed " + std::to_string(seed);
+          ASSERT_TRUE(mkp_is_feasible(in, a.assignment)) << label;
+          EXPECT_EQ(SolveStatus::Optimal, a.status) << label;
+          EXPECT_EQ(SolveStatus::Optimal, b.status) << label;
+          EXPECT_EQ(b.value, a.value) << label;
+          if (n <= 14) {
+            EXPECT_EQ(solve_mkp_dp(in).value, a.value) << label;
+          }
+          EXPECT_LE(a.nodes, b.nodes) << label;
+          nodes_with += a.nodes;
+          nodes_without += b.nodes;
+        }
+      }
+    }
+  }
+  // (1332 against 1726 nodes when written)
+  EXPECT_LT(nodes_with, nodes_without);
+}
+
 // limits on an instance big enough to need a search: feasible solution and a valid bound
 TEST(Mkp, LimitsGiveFeasibleSolutionAndValidBound) {
   GeneratorOptions g;
