@@ -1861,6 +1861,25 @@ void Search::run_knapsacks() {
   // nowhere): S' is feasible (b may go wherever i may: checked), worth at least S, and in the
   // first child of i's frame, searched before. No item, or a pair of items put in after i's
   // frame, is tried in place of b too.
+  // the same exchange, decided at once when the deepest frame's item b would go into its
+  // knapsack j while an item i as heavy and at least as profitable was kept out of j on the
+  // path: i fits in place of b whatever else j takes
+  auto into_dominated = [&](const std::vector<KFrame>& path) {
+    const KFrame& fb = path.back();
+    const int b = fb.item;
+    const int j = fb.bin;
+    for (std::size_t a = 0; a + 1 < path.size(); ++a) {
+      if (path[a].bin != j || path[a].stage != 2) continue;
+      const int i = path[a].item;
+      if (c_.w[sz(i)] != c_.w[sz(b)] || c_.p[sz(i)] < c_.p[sz(b)]) continue;
+      bool movable = true;
+      for (int k = 0; k < c_.m && movable; ++k) {
+        if (kpos_[sz(k)] > fb.position && c_.allowed(i, k) && !c_.allowed(b, k)) movable = false;
+      }
+      if (movable) return true;
+    }
+    return false;
+  };
   auto closed_filling_dominated = [&](const std::vector<KFrame>& path, int end) {
     const std::size_t d = path.size();
     for (int q = path.back().position; q < end; ++q) {
@@ -2012,6 +2031,14 @@ void Search::run_knapsacks() {
     }
     ++nodes;
     const std::int64_t bound = f.bound;
+    if (f.stage == 0 && opt_.dominance && into_dominated(st)) {
+      // the first child is matched by the first child of an earlier frame: straight to the
+      // second
+      f.stage = 2;
+      from_[sz(i)] = f.next_from;
+      open(bound);
+      continue;
+    }
     if (f.stage == 0) {
       f.stage = 1;
       used_[sz(i)] = 1;

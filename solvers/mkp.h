@@ -71,7 +71,8 @@
 //   knapsack closes, if an item kept out of it on the path is at least as heavy and as
 //   profitable as one of the items (or two) put in after it, and fits in their place, the
 //   subtree is pruned: exchanging them maps each of its solutions onto one at least as good
-//   in the branch that put the item in, searched before.
+//   in the branch that put the item in, searched before. An item as heavy as one kept out
+//   and no more profitable is not tried in the knapsack at all.
 //   Branching on items (MkpSearch::Items): in order of decreasing efficiency item k goes into
 //   a knapsack it is allowed in and fits, or is left out. Symmetry: knapsacks with the same
 //   residual capacity and the same allowed items are interchangeable; only one is tried.

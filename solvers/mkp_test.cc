@@ -371,9 +371,10 @@ TEST(Mkp, KnapsackSearchAgainstDp) {
 }
 
 // the knapsack search's filling dominance (a closed knapsack's filling improved by an item the
-// path left out of it) against the search without it, and both against the subset DP on 13 and
-// 14 items: the same optimum, never more nodes with it (it only prunes subtrees whose best is
-// matched in one searched before), and fewer over the set (it fires)
+// path left out of it, or an item as heavy as one left out going in) against the search
+// without it, and both against the subset DP on 14 items: the same optimum, never more nodes
+// with it (it only prunes subtrees whose best is matched in one searched before), and fewer
+// over the set (it fires)
 TEST(Mkp, KnapsackSearchFillingDominance) {
   std::int64_t nodes_with = 0, nodes_without = 0;
   for (InstanceClass cls : {InstanceClass::Uncorrelated, InstanceClass::WeaklyCorrelated,
@@ -412,7 +413,7 @@ TEST(Mkp, KnapsackSearchFillingDominance) {
       }
     }
   }
-  // (1332 against 1726 nodes when written)
+  // (1182 against 1726 nodes when written; 1332 with the check at the knapsack's closing only)
   EXPECT_LT(nodes_with, nodes_without);
 }
 
