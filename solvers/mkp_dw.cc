@@ -194,6 +194,24 @@ DwResult mkp_dw_bound(const MkpInstance& in, const std::vector<std::vector<int>>
   std::vector<int> kp_items;
   std::vector<int> members;
   std::vector<std::int64_t> caps;
+  // the pricing knapsack of knapsack j: its items of positive reduced profit that fit it (in
+  // kp and kp_items); returns their weight sum
+  auto load_items = [&](int j, const std::vector<std::int64_t>& lam) {
+    kp.profits.clear();
+    kp.weights.clear();
+    kp_items.clear();
+    std::int64_t weight_sum = 0;
+    for (int i = 0; i < n; ++i) {
+      const std::int64_t rp = S * in.profits[sz(i)] - lam[sz(i)];
+      if (rp > 0 && fits(in, i, j)) {
+        kp.profits.push_back(rp);
+        kp.weights.push_back(in.weights[sz(i)]);
+        kp_items.push_back(i);
+        weight_sum += in.weights[sz(i)];
+      }
+    }
+    return weight_sum;
+  };
   auto price_group = [&](int g, const std::vector<std::int64_t>& lam) {
     members.clear();
     caps.clear();
@@ -203,19 +221,7 @@ DwResult mkp_dw_bound(const MkpInstance& in, const std::vector<std::vector<int>>
       caps.push_back(in.capacities[sz(j)]);
     }
     const std::int64_t largest = *std::max_element(caps.begin(), caps.end());
-    kp.profits.clear();
-    kp.weights.clear();
-    kp_items.clear();
-    std::int64_t weight_sum = 0;
-    for (int i = 0; i < n; ++i) {
-      const std::int64_t rp = S * in.profits[sz(i)] - lam[sz(i)];
-      if (rp > 0 && fits(in, i, g)) {
-        kp.profits.push_back(rp);
-        kp.weights.push_back(in.weights[sz(i)]);
-        kp_items.push_back(i);
-        weight_sum += in.weights[sz(i)];
-      }
-    }
+    const std::int64_t weight_sum = load_items(g, lam);
     const i128 cells = static_cast<i128>(kp_items.size()) * (static_cast<i128>(std::min(largest, weight_sum)) + 1);
     const bool dp_cheaper = core_states[sz(g)] >= 0 && static_cast<i128>(core_states[sz(g)]) * kCoreStateCost > cells;
     if (cells <= static_cast<i128>(kPricingCells) &&
@@ -236,18 +242,8 @@ DwResult mkp_dw_bound(const MkpInstance& in, const std::vector<std::vector<int>>
         sel = best_sel[sz(twin[sz(j)])];
         continue;
       }
-      kp.profits.clear();
-      kp.weights.clear();
-      kp_items.clear();
+      load_items(j, lam);
       kp.capacity = in.capacities[sz(j)];
-      for (int i = 0; i < n; ++i) {
-        const std::int64_t rp = S * in.profits[sz(i)] - lam[sz(i)];
-        if (rp > 0 && fits(in, i, j)) {
-          kp.profits.push_back(rp);
-          kp.weights.push_back(in.weights[sz(i)]);
-          kp_items.push_back(i);
-        }
-      }
       sel.clear();
       if (!kp_items.empty()) {
         const KnapsackResult res = solve_knapsack(kp);
