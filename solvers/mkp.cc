@@ -1853,17 +1853,9 @@ void Search::run_knapsacks() {
     LrCache cache;                  // its lagrangian knapsacks (when evaluated in one iteration)
   };
   std::vector<KFrame> st;
-  // filling dominance (bin completion's, on the path): the knapsack j at a position from the
-  // deepest frame's up to `end` is closed with its filling F final. If an item i left out of j
-  // by a frame of j (second child) and an item b put into j by a later frame (first child)
-  // have w_b <= w_i, p_b <= p_i, and i fits in place of b (w(F) - w_b + w_i <= c_j), then every
-  // solution S of this subtree is matched by S' = S with i and b exchanged (b where S has i, or
-  // nowhere): S' is feasible (b may go wherever i may: checked), worth at least S, and in the
-  // first child of i's frame, searched before. No item, or a pair of items put in after i's
-  // frame, is tried in place of b too.
-  // the same exchange, decided at once when the deepest frame's item b would go into its
-  // knapsack j while an item i as heavy and at least as profitable was kept out of j on the
-  // path: i fits in place of b whatever else j takes
+  // the exchange of closed_filling_dominated (below), decided at once when the deepest frame's
+  // item b would go into its knapsack j while an item i as heavy and at least as profitable
+  // was kept out of j on the path: i fits in place of b whatever else j takes
   auto into_dominated = [&](const std::vector<KFrame>& path) {
     const KFrame& fb = path.back();
     const int b = fb.item;
@@ -1880,6 +1872,14 @@ void Search::run_knapsacks() {
     }
     return false;
   };
+  // filling dominance (bin completion's, on the path): the knapsack j at a position from the
+  // deepest frame's up to `end` is closed with its filling F final. If an item i left out of j
+  // by a frame of j (second child) and an item b put into j by a later frame (first child)
+  // have w_b <= w_i, p_b <= p_i, and i fits in place of b (w(F) - w_b + w_i <= c_j), then every
+  // solution S of this subtree is matched by S' = S with i and b exchanged (b where S has i, or
+  // nowhere): S' is feasible (b may go wherever i may: checked), worth at least S, and in the
+  // first child of i's frame, searched before. No item, or a pair of items put in after i's
+  // frame, is tried in place of b too.
   auto closed_filling_dominated = [&](const std::vector<KFrame>& path, int end) {
     const std::size_t d = path.size();
     for (int q = path.back().position; q < end; ++q) {
