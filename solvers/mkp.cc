@@ -556,14 +556,13 @@ std::size_t add_knapsack_counts(std::vector<std::int64_t>& d, std::size_t reach,
 // the largest sum over the knapsacks of phi_j(k_j), sum_j k_j = K, phi_j(k) the best sum of
 // exactly k values v_i = a w_i - (16 - a) max(0, tau - w_i) of items of cand[j] within cap[j]
 // (exact by a DP over count and capacity if it costs at most `budget` cells, else min(a red_j,
-// the k largest v_i), concave in k, merged by increments); kNone if K items cannot be placed
+// the k largest v_i), concave in k, merged by increments); kNoCount if K items cannot be placed
 std::int64_t deficit_count_bound(const std::vector<std::int64_t>& w,
                                  const std::vector<std::vector<int>>& cand,
                                  const std::vector<std::int64_t>& cap,
                                  const std::vector<std::int64_t>& red, std::size_t kk,
                                  std::int64_t tau, std::int64_t a, std::int64_t budget,
                                  DeficitScratch& sc) {
-  constexpr std::int64_t kNone = kNoCount;
   const std::size_t m = cand.size();
   auto value = [&](int i) {
     return a * w[sz(i)] - (16 - a) * std::max<std::int64_t>(0, tau - w[sz(i)]);
@@ -598,7 +597,7 @@ std::int64_t deficit_count_bound(const std::vector<std::int64_t>& w,
     const std::size_t km = kmax[j];
     const auto cols = static_cast<std::size_t>(cap[j]) + 1;
     // f[k][c]: best sum of exactly k values within weight c
-    sc.nd.assign((km + 1) * cols, kNone);
+    sc.nd.assign((km + 1) * cols, kNoCount);
     for (std::size_t c = 0; c < cols; ++c) sc.nd[c] = 0;
     for (int i : cand[j]) {
       const auto wi = static_cast<std::size_t>(w[sz(i)]);
@@ -607,11 +606,11 @@ std::int64_t deficit_count_bound(const std::vector<std::int64_t>& w,
         std::int64_t* dst = sc.nd.data() + k * cols;
         const std::int64_t* src = sc.nd.data() + (k - 1) * cols;
         for (std::size_t c = cols; c-- > wi;) {
-          if (src[c - wi] != kNone && src[c - wi] + vi > dst[c]) dst[c] = src[c - wi] + vi;
+          if (src[c - wi] != kNoCount && src[c - wi] + vi > dst[c]) dst[c] = src[c - wi] + vi;
         }
       }
     }
-    sc.g.assign(km + 1, kNone);
+    sc.g.assign(km + 1, kNoCount);
     for (std::size_t k = 0; k <= km; ++k) sc.g[k] = sc.nd[k * cols + cols - 1];
     reach = add_knapsack_counts(sc.d, reach, sc.g, kk, sc.conv);
   }
@@ -625,7 +624,6 @@ std::int64_t fill_count_bound(const std::vector<std::int64_t>& w, const std::vec
                               const std::vector<std::int64_t>& red, std::int64_t cap_sum,
                               std::int64_t target, std::int64_t exact_budget,
                               std::int64_t deficit_budget, CountBoundScratch& sc) {
-  constexpr std::int64_t kNone = kNoCount;
   const std::size_t m = cand.size();
   const std::size_t q = items.size();
   // pooled: the K largest weights (hw) and the K smallest losses (ht)
@@ -697,7 +695,7 @@ std::int64_t fill_count_bound(const std::vector<std::int64_t>& w, const std::vec
         dst[words - 1] &= top_mask;
       }
     }
-    sc.g.assign(km + 1, kNone);
+    sc.g.assign(km + 1, kNoCount);
     for (std::size_t k = 0; k <= km; ++k) {
       const std::uint64_t* row = sc.bits.data() + k * words;
       for (std::size_t t = words; t-- > 0;) {
@@ -711,7 +709,7 @@ std::int64_t fill_count_bound(const std::vector<std::int64_t>& w, const std::vec
     reach = add_knapsack_counts(sc.d, reach, sc.g, khi, sc.nd);
   }
   for (std::size_t k = 1; k <= reach; ++k) {
-    if (sc.d[k] == kNone) continue;
+    if (sc.d[k] == kNoCount) continue;
     std::int64_t bk = std::min({sc.d[k], sc.hw[k], cap_sum}) - sc.ht[k];
     if (bk > target && deficit_budget > 0) {
       // the deficit: K items weigh at most H(K) less, for each of them lighter than the K-th
@@ -725,7 +723,7 @@ std::int64_t fill_count_bound(const std::vector<std::int64_t>& w, const std::vec
       for (std::int64_t a : {15, 14, 12}) {
         const std::int64_t db =
             deficit_count_bound(w, cand, cap, red, k, tau, a, deficit_budget, sc.def);
-        if (db == kNone) break;  // no way to place k items: bk stands
+        if (db == kNoCount) break;  // no way to place k items: bk stands
         bk = std::min(bk, ((16 - a) * sc.hw[k] + db) / 16 - sc.ht[k]);
         if (bk <= target) break;
       }

@@ -188,12 +188,17 @@ DwResult mkp_dw_bound(const MkpInstance& in, const std::vector<std::vector<int>>
   // are nearly as good, the core's state lists grow long and the DP wins; at the first rounds
   // the core is far cheaper.)
   const std::vector<int> group = same_items_groups(in);
+  // per group (at its head): its knapsacks and their capacities, in index order
+  std::vector<std::vector<int>> members(sz(m));
+  std::vector<std::vector<std::int64_t>> caps(sz(m));
+  for (int j = 0; j < m; ++j) {
+    members[sz(group[sz(j)])].push_back(j);
+    caps[sz(group[sz(j)])].push_back(in.capacities[sz(j)]);
+  }
   std::vector<std::int64_t> core_states(sz(m), -1);  // per group: the last round's (-1: none yet)
   std::vector<std::vector<int>> best_sel(sz(m));
   KnapsackInstance kp;
   std::vector<int> kp_items;
-  std::vector<int> members;
-  std::vector<std::int64_t> caps;
   // the pricing knapsack of knapsack j: its items of positive reduced profit that fit it (in
   // kp and kp_items); returns their weight sum
   auto load_items = [&](int j, const std::vector<std::int64_t>& lam) {
@@ -213,30 +218,24 @@ DwResult mkp_dw_bound(const MkpInstance& in, const std::vector<std::vector<int>>
     return weight_sum;
   };
   auto price_group = [&](int g, const std::vector<std::int64_t>& lam) {
-    members.clear();
-    caps.clear();
-    for (int j = 0; j < m; ++j) {
-      if (group[sz(j)] != g) continue;
-      members.push_back(j);
-      caps.push_back(in.capacities[sz(j)]);
-    }
-    const std::int64_t largest = *std::max_element(caps.begin(), caps.end());
+    // (the head has the group's largest capacity)
+    const std::int64_t largest = in.capacities[sz(g)];
     const std::int64_t weight_sum = load_items(g, lam);
     const i128 cells = static_cast<i128>(kp_items.size()) * (static_cast<i128>(std::min(largest, weight_sum)) + 1);
     const bool dp_cheaper = core_states[sz(g)] >= 0 && static_cast<i128>(core_states[sz(g)]) * kCoreStateCost > cells;
     if (cells <= static_cast<i128>(kPricingCells) &&
         (options.pricing == DwPricing::Dp || (options.pricing == DwPricing::Auto && dp_cheaper))) {
       ++r.dp_pricings;
-      const std::vector<KnapsackResult> res = solve_knapsack_dp_capacities(kp, caps, kPricingCells);
-      for (std::size_t k = 0; k < members.size(); ++k) {
-        std::vector<int>& sel = best_sel[sz(members[k])];
+      const std::vector<KnapsackResult> res = solve_knapsack_dp_capacities(kp, caps[sz(g)], kPricingCells);
+      for (std::size_t k = 0; k < members[sz(g)].size(); ++k) {
+        std::vector<int>& sel = best_sel[sz(members[sz(g)][k])];
         sel.clear();
         for (int t : res[k].selected) sel.push_back(kp_items[sz(t)]);
       }
       return;
     }
     std::int64_t states = 0;
-    for (int j : members) {
+    for (int j : members[sz(g)]) {
       std::vector<int>& sel = best_sel[sz(j)];
       if (twin[sz(j)] >= 0) {
         sel = best_sel[sz(twin[sz(j)])];
