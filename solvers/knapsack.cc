@@ -984,8 +984,10 @@ namespace {
 // one item's step of the 0-1 DP over capacity for c in [lo, C): next[c] = max(value[c],
 // value[c - w] + p), row[c] = 1 where the item is taken. Branch-free so that it vectorises; on
 // x86-64 an AVX2 clone is chosen at run time when the processor has it (about 3x faster there,
-// measured on this project's machines: 64-bit compares need AVX2).
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+// measured on this project's machines: 64-bit compares need AVX2). Not under the thread
+// sanitizer: the clone's resolver runs while the program is loaded, before TSan's runtime is up,
+// and its instrumented code crashed every program linking this library (CI, session 6).
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_THREAD__)
 __attribute__((target_clones("avx2", "default")))
 #endif
 void dp_row(const std::int64_t* __restrict value, std::int64_t* __restrict next, std::uint8_t* __restrict row,
