@@ -200,7 +200,10 @@ struct HistNode {
 class CoreSolver {
  public:
   CoreSolver(Reduced& r, const KnapsackInstance& instance, const KnapsackOptions& options, Clock::time_point start)
-      : r_(r), instance_(instance), items_(r.items), c_(r.capacity), options_(options), start_(start) {}
+      : r_(r), instance_(instance), items_(r.items), c_(r.capacity), options_(options), start_(start) {
+    constexpr std::int64_t kLowest = std::numeric_limits<std::int64_t>::min();
+    if (options.cutoff > kLowest + r.forced_profit) floor_ = options.cutoff - r.forced_profit;
+  }
 
   KnapsackResult run();
   // the LP relaxation value from the break item alone (no core search)
@@ -266,6 +269,10 @@ class CoreSolver {
   std::int64_t z_ = 0;
   std::int32_t best_hist_ = -1;
   std::vector<int> greedy_;
+  // the caller's cutoff net of the forced items (KnapsackOptions::cutoff): states and items
+  // that cannot beat max(z_, floor_) are dropped, as if an incumbent of that value existed
+  std::int64_t floor_ = std::numeric_limits<std::int64_t>::min();
+  std::int64_t zp() const { return std::max(z_, floor_); }
 
   std::vector<State> states_;
   std::vector<State> scratch_;
@@ -417,14 +424,14 @@ void CoreSolver::greedy_incumbent() {
 // with the item forced to its other value cannot beat the incumbent
 bool CoreSolver::discard_right(const Item& it) const {
   // x = 1: pbar + p + (c - wbar - w) p_b / w_b < z + 1
-  const i128 lhs = static_cast<i128>(pbar_ + it.p - z_ - 1) * break_item_.w +
+  const i128 lhs = static_cast<i128>(pbar_ + it.p - zp() - 1) * break_item_.w +
                    static_cast<i128>(c_ - wbar_ - it.w) * break_item_.p;
   return lhs < 0;
 }
 
 bool CoreSolver::discard_left(const Item& it) const {
   // x = 0: pbar - p + (c - wbar + w) p_b / w_b < z + 1
-  const i128 lhs = static_cast<i128>(pbar_ - it.p - z_ - 1) * break_item_.w +
+  const i128 lhs = static_cast<i128>(pbar_ - it.p - zp() - 1) * break_item_.w +
                    static_cast<i128>(c_ - wbar_ + it.w) * break_item_.p;
   return lhs < 0;
 }
@@ -441,14 +448,14 @@ void CoreSolver::refill(bool right) {
     stack.pop_back();
     // reduction: survivors compacted to the front of the interval (again only if z grew)
     std::size_t keep_end = iv.hi + 1;
-    if (iv.reduced_at < z_) {
+    if (iv.reduced_at < zp()) {
       keep_end = iv.lo;
       for (std::size_t q = iv.lo; q <= iv.hi; ++q) {
         const bool drop = right ? discard_right(items_[q]) : discard_left(items_[q]);
         if (!drop) items_[keep_end++] = items_[q];
       }
     }
-    const std::int64_t reduced_at = z_;
+    const std::int64_t reduced_at = zp();
     if (keep_end == iv.lo) continue;
     std::size_t lo = iv.lo;
     std::size_t hi = keep_end - 1;
@@ -559,15 +566,15 @@ bool CoreSolver::keep(const State& s) const {
   if (s.w <= c_) {
     if (next_r_ >= right_.size()) return false;  // ub = p <= z
     const Item& t = right_[next_r_];
-    return static_cast<i128>(s.p - z_ - 1) * t.w + static_cast<i128>(c_ - s.w) * t.p >= 0;
+    return static_cast<i128>(s.p - zp() - 1) * t.w + static_cast<i128>(c_ - s.w) * t.p >= 0;
   }
   if (next_l_ >= left_.size()) return false;
   const Item& l = left_[next_l_];
-  return static_cast<i128>(s.p - z_ - 1) * l.w + static_cast<i128>(c_ - s.w) * l.p >= 0;
+  return static_cast<i128>(s.p - zp() - 1) * l.w + static_cast<i128>(c_ - s.w) * l.p >= 0;
 }
 
 bool CoreSolver::keep_cardinality(const State& s) const {
-  return cardinality_bound_scaled(s) >= static_cast<i128>(card_d_) * (z_ + 1);
+  return cardinality_bound_scaled(s) >= static_cast<i128>(card_d_) * (zp() + 1);
 }
 
 // d times the cardinality bound of a state
@@ -750,10 +757,10 @@ void CoreSolver::update_cardinality_limit() {
     card_k_ = count_smallest_within(v, c_);
   } else {
     // k largest profits reach z + 1  <=>  the n - k smallest sum to at most psum - z - 1
-    card_k_ = z_ + 1 > psum ? static_cast<std::int64_t>(v.size()) + 1
-                            : static_cast<std::int64_t>(v.size()) - count_smallest_within(v, psum - z_ - 1);
+    card_k_ = zp() + 1 > psum ? static_cast<std::int64_t>(v.size()) + 1
+                              : static_cast<std::int64_t>(v.size()) - count_smallest_within(v, psum - zp() - 1);
   }
-  card_z_ = z_;
+  card_z_ = zp();
   card_nodes_ = nodes_;
 }
 
@@ -862,7 +869,7 @@ KnapsackResult CoreSolver::run() {
     if (!card_active_ && card_after >= 0 && nodes_ >= card_after) {
       activate_cardinality_bound();
     } else if (card_active_) {
-      if (card_m_ < 0 && z_ > card_z_ && nodes_ - card_nodes_ >= std::max<std::int64_t>(card_after / 4, 1000)) {
+      if (card_m_ < 0 && zp() > card_z_ && nodes_ - card_nodes_ >= std::max<std::int64_t>(card_after / 4, 1000)) {
         update_cardinality_limit();
       }
       // a scan costs O(n): at most one per n states
@@ -892,9 +899,10 @@ KnapsackResult CoreSolver::run() {
   }
 
   KnapsackResult out;
-  out.status = stopped ? SolveStatus::Feasible : SolveStatus::Optimal;
+  // (under a cutoff no solution found above it: none exists, the bound is the cutoff)
+  out.status = stopped || z_ < floor_ ? SolveStatus::Feasible : SolveStatus::Optimal;
   out.value = z_ + r_.forced_profit;
-  std::int64_t bound = z_;
+  std::int64_t bound = zp();
   if (stopped) {
     for (const State& s : states_) bound = std::max(bound, state_bound(s));
   }

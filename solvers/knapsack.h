@@ -44,6 +44,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "solvers/problems.h"
@@ -56,6 +57,13 @@ struct KnapsackOptions {
   // core algorithm: switch the cardinality bound on once this many states were created
   // (0: from the start, -1: never); it is what closes strongly correlated instances
   std::int64_t cardinality_bound_states = 20'000;
+  // only solutions worth more than this matter (solve_knapsack / solve_knapsack_bb): the core
+  // search drops whatever cannot beat it, as it drops what cannot beat its incumbent. If some
+  // solution is worth more, the result is the same optimum as without it; if none is, the
+  // result is the best filling it met, with a proven upper_bound of at most max(its value, the
+  // cutoff) (Optimal when the two are equal, else Feasible). The lowest value (the default):
+  // no cutoff.
+  std::int64_t cutoff = std::numeric_limits<std::int64_t>::min();
   // throws dta::Error naming the bad field (negative limits, NaN)
   void validate() const;
 };

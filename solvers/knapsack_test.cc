@@ -136,6 +136,40 @@ TEST_P(KnapsackBruteForce, SeveralCapacitiesMatchEnumeration) {
   }
 }
 
+// a cutoff below the optimum changes nothing; at or above it the solution, still feasible, is
+// worth at most the optimum and the bound lies between the optimum and the cutoff (Optimal
+// exactly when the two meet)
+TEST_P(KnapsackBruteForce, CutoffKeepsTheOptimumOrBoundsIt) {
+  Rng rng(derive_seed(13, {static_cast<std::uint64_t>(GetParam())}));
+  for (std::uint64_t s = 1; s <= 800; ++s) {
+    const KnapsackInstance kp = small_instance(GetParam(), s, rng);
+    const std::int64_t opt = brute_force(kp);
+    for (std::int64_t delta : {-1000, -3, -1, 0, 1, 4}) {
+      KnapsackOptions o;
+      o.cutoff = opt + delta;
+      // (with the cardinality bound from the start too: its limits use the cutoff as well)
+      for (std::int64_t card : {20'000, 0}) {
+        o.cardinality_bound_states = card;
+        const KnapsackResult r = solve_knapsack(kp, o);
+        SCOPED_TRACE(testing::Message() << "seed " << s << " n " << kp.size() << " c " << kp.capacity
+                                        << " cutoff " << o.cutoff << " card " << card);
+        expect_consistent(kp, r);
+        if (delta < 0) {
+          EXPECT_EQ(SolveStatus::Optimal, r.status);
+          EXPECT_EQ(opt, r.value);
+          EXPECT_EQ(opt, r.upper_bound);
+        } else {
+          EXPECT_LE(r.value, opt);
+          EXPECT_GE(r.upper_bound, opt);
+          EXPECT_LE(r.upper_bound, std::max(r.value, o.cutoff));
+          EXPECT_EQ(r.value == r.upper_bound ? SolveStatus::Optimal : SolveStatus::Feasible, r.status);
+        }
+      }
+    }
+    if (HasFailure()) return;
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Classes, KnapsackBruteForce,
                          ::testing::Values(InstanceClass::Uncorrelated, InstanceClass::WeaklyCorrelated,
                                            InstanceClass::StronglyCorrelated,
@@ -163,6 +197,30 @@ TEST(Knapsack, CoreMatchesDpOnMediumInstances) {
       }
     }
   }
+}
+
+// the cutoff prunes: at the optimum itself the core search creates fewer states in all than
+// without it on medium instances whose search is not trivial (not on each one: the items its
+// reductions drop change the order the core grows in), and its bound is the optimum
+TEST(Knapsack, CutoffAtTheOptimumCreatesFewerStates) {
+  std::int64_t plain_states = 0, cut_states = 0;
+  for (InstanceClass c : {InstanceClass::WeaklyCorrelated, InstanceClass::StronglyCorrelated,
+                          InstanceClass::InverseStronglyCorrelated}) {
+    for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+      GeneratorOptions g{.instance_class = c, .n = 500, .range = 1000, .seed = seed};
+      const KnapsackInstance kp = generate_knapsack(g);
+      const KnapsackResult plain = solve_knapsack(kp);
+      KnapsackOptions o;
+      o.cutoff = plain.value;
+      const KnapsackResult cut = solve_knapsack(kp, o);
+      SCOPED_TRACE(testing::Message() << to_string(c) << " seed " << seed);
+      EXPECT_EQ(plain.value, cut.upper_bound);
+      plain_states += plain.nodes;
+      cut_states += cut.nodes;
+    }
+  }
+  // (189,908 against 253,390 states when written)
+  EXPECT_LT(cut_states, plain_states);
 }
 
 // the LP relaxation written plainly: sort by efficiency, fill, a fraction of the first misfit
