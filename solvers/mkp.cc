@@ -519,6 +519,9 @@ struct DeficitScratch {
 struct CountBoundScratch {
   std::vector<std::uint64_t> bits;
   std::vector<std::int64_t> g, d, nd, tw, ts, hw, ht, inc;
+  std::vector<std::vector<std::int64_t>> gs;  // per knapsack its G_j(0..), exact or relaxed
+  std::vector<std::int64_t> chain, pd;        // nested bound per count, prefix convolution
+  std::vector<std::size_t> order;
   DeficitScratch def;
 };
 // "no way": the count bounds' value of an unreachable count (far from overflow when added)
@@ -642,9 +645,12 @@ std::int64_t fill_count_bound(const std::vector<std::int64_t>& w, const std::vec
     sc.ht[k] = sc.ht[k - 1] + sc.ts[k - 1];
   }
   std::int64_t best = 0;  // K = 0
-  std::size_t khi = 0;
+  std::size_t khi = 0, klo = q + 1;
   for (std::size_t k = 1; k <= q; ++k) {
-    if (std::min(sc.hw[k], cap_sum) - sc.ht[k] > target) khi = k;
+    if (std::min(sc.hw[k], cap_sum) - sc.ht[k] > target) {
+      khi = k;
+      klo = std::min(klo, k);
+    }
   }
   for (std::size_t k = khi + 1; k <= q; ++k) {
     best = std::max(best, std::min(sc.hw[k], cap_sum) - sc.ht[k]);
@@ -655,7 +661,9 @@ std::int64_t fill_count_bound(const std::vector<std::int64_t>& w, const std::vec
   sc.inc.clear();
   std::vector<std::size_t> exact;
   std::vector<std::size_t> kmax(m, 0);
+  sc.gs.resize(m);
   for (std::size_t j = 0; j < m; ++j) {
+    sc.gs[j].assign(1, 0);
     if (cand[j].empty()) continue;
     kmax[j] = most_items_fitting(w, cand[j], cap[j], khi, sc.g);
     const i128 cost = static_cast<i128>(cand[j].size()) * kmax[j] * (cap[j] / 64 + 1);
@@ -667,6 +675,7 @@ std::int64_t fill_count_bound(const std::vector<std::int64_t>& w, const std::vec
     for (std::size_t k = 1; k <= kmax[j]; ++k) {
       const std::int64_t next = std::min(red[j], fill + sc.g[sc.g.size() - k]);
       sc.inc.push_back(next - fill);
+      sc.gs[j].push_back(next);
       fill = next;
     }
   }
@@ -706,11 +715,40 @@ std::int64_t fill_count_bound(const std::vector<std::int64_t>& w, const std::vec
         }
       }
     }
+    sc.gs[j] = sc.g;
     reach = add_knapsack_counts(sc.d, reach, sc.g, khi, sc.nd);
+  }
+  // nested: for the t smallest knapsacks B (by capacity) and the rest A, a solution with k_B
+  // items in B fills B at most D_B(k_B) (their G_j convolved) and A at most min(the K - k_B
+  // largest weights, the sum of A's red_j), which sees small knapsacks that only light items
+  // fill without slack (iscor dissimilar n = 1000: a knapsack of 64 and one of 1,113 against
+  // nine of up to 111,925). Examined for the counts klo..khi the pooled bound leaves open.
+  sc.chain.assign(khi + 1, kInf);
+  sc.order.clear();
+  for (std::size_t j = 0; j < m; ++j) {
+    if (!cand[j].empty()) sc.order.push_back(j);
+  }
+  std::stable_sort(sc.order.begin(), sc.order.end(), [&](std::size_t a, std::size_t b) { return cap[a] < cap[b]; });
+  std::int64_t cap_a = 0;
+  for (std::size_t j : sc.order) cap_a += red[j];
+  sc.pd.assign(khi + 1, kNoCount);
+  sc.pd[0] = 0;
+  std::size_t pd_reach = 0;
+  for (std::size_t t = 0; t + 1 < sc.order.size(); ++t) {
+    const std::size_t j = sc.order[t];
+    pd_reach = add_knapsack_counts(sc.pd, pd_reach, sc.gs[j], khi, sc.nd);
+    cap_a -= red[j];
+    for (std::size_t k = klo; k <= khi; ++k) {
+      std::int64_t most = kNoCount;
+      for (std::size_t kb = 0; kb <= std::min(k, pd_reach); ++kb) {
+        if (sc.pd[kb] != kNoCount) most = std::max(most, sc.pd[kb] + std::min(sc.hw[k - kb], cap_a));
+      }
+      sc.chain[k] = std::min(sc.chain[k], most);
+    }
   }
   for (std::size_t k = 1; k <= reach; ++k) {
     if (sc.d[k] == kNoCount) continue;
-    std::int64_t bk = std::min({sc.d[k], sc.hw[k], cap_sum}) - sc.ht[k];
+    std::int64_t bk = std::min({sc.d[k], sc.hw[k], cap_sum, sc.chain[k]}) - sc.ht[k];
     if (bk > target && deficit_budget > 0) {
       // the deficit: K items weigh at most H(K) less, for each of them lighter than the K-th
       // largest weight tau, its shortfall tau - w_i. So 16 F <= a sum_j f_j + (16 - a) (H(K)
@@ -914,8 +952,9 @@ class Search {
   std::int64_t brk_cap_ = 0;
   const std::vector<std::int64_t>* parent_lam_ = nullptr;
   // the lagrangian knapsacks of a node evaluated with one iteration: a child evaluated at the
-  // same multipliers keeps knapsack j's solution when j's residual is unchanged and every item
-  // of it may still enter j (its candidates only shrink down the tree, so it stays optimal)
+  // same multipliers keeps knapsack j's solution when every item of it may still enter j and
+  // j's residual is unchanged but for the items of it put into j since (its candidates only
+  // shrink down the tree, so it stays optimal: see lagrangian)
   struct LrCache {
     std::vector<std::int64_t> res;         // residuals at that node
     std::vector<std::vector<int>> sel;     // per knapsack its knapsack solution
@@ -954,6 +993,7 @@ class Search {
 
   // scratch
   std::vector<int> rem_;
+  std::vector<std::uint8_t> in_rem_;  // per core item: in rem_
   std::vector<std::int64_t> red_;
   std::vector<std::int64_t> wlist_;
   std::vector<std::uint64_t> bits_;
@@ -971,6 +1011,19 @@ class Search {
   CountBoundScratch cb_scratch_;
   bool cb_useful_ = true;
   std::int64_t cb_tries_ = 0, cb_gains_ = 0;
+  std::int64_t cb_wait_ = 0, cb_every_ = 1;  // nodes since the last try, and between tries
+  std::int64_t split_wait_ = 0, split_every_ = 1;  // the same for the split
+  // the surrogate knapsack of a node: its items (a count: see evaluate), capacity, bound
+  // (relative to value_) and solution
+  struct Surrogate {
+    bool valid = false;
+    std::size_t items = 0;
+    std::int64_t capacity = 0;
+    std::int64_t bound = 0;
+    std::vector<int> selected;
+  };
+  const Surrogate* parent_sur_ = nullptr;  // the parent's (knapsack search only), or null
+  Surrogate sur_out_;                      // this node's, when valid
 
   // lagrangian relaxation of "each item at most once" (profits scaled by lr_scale_)
   // stops early when after 3 iterations the bound is still >= stop_at (no gain over the surrogate)
@@ -1114,6 +1167,7 @@ bool Search::split_by_subset_sums(const std::vector<int>& sel) {
 
 std::int64_t Search::evaluate(int k) {
   lr_valid_ = false;
+  sur_out_.valid = false;
   // the undecided items that still fit some allowed residual
   rem_.clear();
   for (int i = k; i < c_.n; ++i) {
@@ -1126,9 +1180,22 @@ std::int64_t Search::evaluate(int k) {
     }
   }
   first_item_ = rem_.empty() ? c_.n : rem_[0];
+  in_rem_.assign(sz(c_.n), 0);
+  for (int i : rem_) in_rem_[sz(i)] = 1;
   if (rem_.empty()) {
     consider(bin_, value_);
     return value_;
+  }
+  // below the root of the knapsack search, after a converged column generation, the
+  // lagrangian at the parent's multipliers goes first: it reuses most of the parent's knapsack
+  // solutions and is the strongest bound there (on iscor m = 10, n = 100 it closed most nodes
+  // the surrogate left open), so the surrogate and its split run only where it fails
+  std::int64_t lr_first = kInf;
+  if (knapsacks_mode_ && lr_enabled_ && dw_converged_ && parent_lam_ != nullptr && !parent_lam_->empty() &&
+      static_cast<int>(rem_.size()) <= opt_.lagrangian_max_items) {
+    lam_ = *parent_lam_;
+    lr_first = value_ + lagrangian(opt_.lagrangian_node_iterations_dw, best_value - value_, kInf);
+    if (lr_first <= best_value) return lr_first;
   }
   // residuals reduced to the largest reachable sum of the weights allowed there
   std::int64_t cap_sum = 0;
@@ -1178,25 +1245,49 @@ std::int64_t Search::evaluate(int k) {
     sel = rem_;
     bound = value_ + psum;
   } else {
-    if (value_ + dantzig <= best_value) return value_ + dantzig;
-    KnapsackInstance kp;
-    kp.capacity = cap_sum;
-    kp.profits.reserve(rem_.size());
-    kp.weights.reserve(rem_.size());
-    for (int i : rem_) {
-      kp.profits.push_back(c_.p[sz(i)]);
-      kp.weights.push_back(c_.w[sz(i)]);
+    if (std::min(lr_first, value_ + dantzig) <= best_value) return std::min(lr_first, value_ + dantzig);
+    // (the same items and capacity as the parent's surrogate: rem_ only shrinks down the tree,
+    // so the same size is the same set; typically the child that left an item out)
+    if (parent_sur_ != nullptr && parent_sur_->valid && parent_sur_->items == rem_.size() &&
+        parent_sur_->capacity == cap_sum) {
+      sur_out_ = *parent_sur_;
+    } else {
+      KnapsackInstance kp;
+      kp.capacity = cap_sum;
+      kp.profits.reserve(rem_.size());
+      kp.weights.reserve(rem_.size());
+      for (int i : rem_) {
+        kp.profits.push_back(c_.p[sz(i)]);
+        kp.weights.push_back(c_.w[sz(i)]);
+      }
+      KnapsackOptions ko;
+      if (opt_.time_limit_seconds > 0) {
+        ko.time_limit_seconds = std::max(1e-3, opt_.time_limit_seconds - seconds_since(start_));
+      }
+      // (only a surrogate worth more than the incumbent keeps the node open: the core search
+      // drops the rest; 4x faster on iscor m = 10, n = 100 dissimilar seed 5)
+      ko.cutoff = best_value - value_;
+      const KnapsackResult kr = solve_knapsack(kp, ko);
+      sur_out_.valid = true;
+      sur_out_.items = rem_.size();
+      sur_out_.capacity = cap_sum;
+      sur_out_.bound = std::min(kr.upper_bound, dantzig);
+      sur_out_.selected.clear();
+      for (int t : kr.selected) sur_out_.selected.push_back(rem_[sz(t)]);
     }
-    KnapsackOptions ko;
-    if (opt_.time_limit_seconds > 0) {
-      ko.time_limit_seconds = std::max(1e-3, opt_.time_limit_seconds - seconds_since(start_));
-    }
-    const KnapsackResult kr = solve_knapsack(kp, ko);
-    bound = value_ + std::min(kr.upper_bound, dantzig);
-    for (int t : kr.selected) sel.push_back(rem_[sz(t)]);
-    if (bound <= best_value) return bound;
+    bound = value_ + sur_out_.bound;
+    sel = sur_out_.selected;
+    if (std::min(lr_first, bound) <= best_value) return std::min(lr_first, bound);
   }
-  if (opt_.bound_and_bound) {
+  bound = std::min(bound, lr_first);
+  // the split, in the knapsack search while it pays: after a split that neither placed the
+  // whole surrogate nor improved the incumbent the next one waits twice as many nodes (up to
+  // 64), after one that did the next node splits again (on iscor m = 10, n = 100 dissimilar
+  // seed 5 it ran at 125,000 nodes and never succeeded, at 40 % of the time)
+  const bool split_now = !knapsacks_mode_ || nodes <= 1 || ++split_wait_ >= split_every_;
+  if (opt_.bound_and_bound && split_now) {
+    split_wait_ = 0;
+    const std::int64_t before = best_value;
     // bound and bound: split the surrogate solution into the knapsacks
     const bool full = split(sel);
     std::vector<int> bin = bin_;
@@ -1214,6 +1305,7 @@ std::int64_t Search::evaluate(int k) {
     if (!full && knapsacks_mode_ && first_root) sequential_fill();
     if (!full) v += greedy_fill(c_, bin, pres_, rem_);
     consider(bin, v);
+    split_every_ = full || best_value > before ? 1 : std::min<std::int64_t>(2 * split_every_, 64);
     if (bound <= best_value) return bound;
   }
   // the Dantzig-Wolfe bound at the root of the knapsack search (its multipliers start the
@@ -1227,8 +1319,11 @@ std::int64_t Search::evaluate(int k) {
     if (bound <= best_value) return bound;
     if (!fixed_out_.empty()) return std::min(bound, evaluate(k));
   }
-  // the fill-count bound (knapsack search only; dropped when 64 tries gained nothing)
-  if (knapsacks_mode_ && opt_.count_bound && cb_useful_) {
+  // the fill-count bound (knapsack search only; dropped when 64 tries gained nothing, and like
+  // the split waiting twice as many nodes after each try that did not close its node: on
+  // iscor m = 10, n = 100 dissimilar seed 5, after the lagrangian, it closed 31 of 60,000)
+  if (knapsacks_mode_ && opt_.count_bound && cb_useful_ && (nodes <= 1 || ++cb_wait_ >= cb_every_)) {
+    cb_wait_ = 0;
     cb_cand_.resize(sz(c_.m));
     for (int j = 0; j < c_.m; ++j) {
       cb_cand_[sz(j)].clear();
@@ -1251,11 +1346,12 @@ std::int64_t Search::evaluate(int k) {
         bound = value_ + cb;
       }
       if (cb_tries_ >= 64 && cb_gains_ == 0) cb_useful_ = false;
+      cb_every_ = bound <= best_value ? 1 : std::min<std::int64_t>(2 * cb_every_, 64);
       if (bound <= best_value) return bound;
     }
   }
   // the lagrangian bound, from the multipliers of the parent node (or the Dantzig ones)
-  if (lr_enabled_ && static_cast<int>(rem_.size()) <= opt_.lagrangian_max_items) {
+  if (lr_first == kInf && lr_enabled_ && static_cast<int>(rem_.size()) <= opt_.lagrangian_max_items) {
     const bool root = parent_lam_ == nullptr || parent_lam_->empty();
     if (root && !dw_lam_.empty()) {
       lam_ = dw_lam_;
@@ -1322,13 +1418,26 @@ std::int64_t Search::lagrangian(int iterations, std::int64_t target, std::int64_
     for (int j = 0; j < c_.m; ++j) {
       lr_sel_[sz(j)].clear();
       if (res_[sz(j)] == 0) continue;
-      if (reuse && parent_cache_->res[sz(j)] == res_[sz(j)]) {
-        bool still = true;
+      if (reuse) {
+        // the parent's solution F of j stays optimal here once the items D of it that went
+        // into j since are taken out, with value z - (reduced profit of D): any filling G of
+        // what is left, with D, fills j at the parent, so z >= rp(G) + rp(D), and F \ D is one.
         // (an item not used_ that may enter j, whose residual it fitted, is still a candidate)
-        for (int i : parent_cache_->sel[sz(j)]) still = still && !used_[sz(i)] && may_enter(i, j);
-        if (still) {
-          lr_sel_[sz(j)] = parent_cache_->sel[sz(j)];
-          const std::int64_t z = parent_cache_->z[sz(j)];
+        bool still = true;
+        std::int64_t drop_w = 0, drop_rp = 0;
+        for (int i : parent_cache_->sel[sz(j)]) {
+          if (used_[sz(i)] && bin_[sz(i)] == j) {
+            drop_w += c_.w[sz(i)];
+            drop_rp += S * c_.p[sz(i)] - lam_[sz(i)];
+          } else {
+            still = still && !used_[sz(i)] && may_enter(i, j);
+          }
+        }
+        if (still && parent_cache_->res[sz(j)] - drop_w == res_[sz(j)]) {
+          for (int i : parent_cache_->sel[sz(j)]) {
+            if (!used_[sz(i)]) lr_sel_[sz(j)].push_back(i);
+          }
+          const std::int64_t z = parent_cache_->z[sz(j)] - drop_rp;
           ub += z;
           lr_z_cur_[sz(j)] = z;
           for (int i : lr_sel_[sz(j)]) {
@@ -1849,6 +1958,9 @@ void Search::run_knapsacks() {
     int position = 0;        // the knapsack's position in kord_
     std::vector<std::int64_t> lam;  // lagrangian multipliers reached here (may be empty)
     LrCache cache;                  // its lagrangian knapsacks (when evaluated in one iteration)
+    Surrogate sur;                  // its surrogate knapsack (when solved)
+    // the best filling of the knapsack alone its item was picked from, when the item leads it
+    std::vector<int> filling;
   };
   std::vector<KFrame> st;
   // the exchange of closed_filling_dominated (below), decided at once when the deepest frame's
@@ -1915,13 +2027,17 @@ void Search::run_knapsacks() {
   auto open = [&](std::int64_t parent_bound) {
     parent_lam_ = st.empty() ? nullptr : &st.back().lam;
     parent_cache_ = st.empty() ? nullptr : &st.back().cache;
+    parent_sur_ = st.empty() ? nullptr : &st.back().sur;
     const std::int64_t b = std::min(parent_bound, evaluate(0));
+    parent_sur_ = nullptr;
     if (b <= best_value || rem_.empty()) return;
     KFrame f;
     f.trail = trail_.size();
     f.bound = b;
     if (lr_enabled_ && !lam_.empty()) f.lam = lam_;
     if (lr_enabled_ && lr_cached_ && lr_valid_) f.cache = std::move(cache_out_);
+    if (sur_out_.valid) f.sur = std::move(sur_out_);
+    sur_out_.valid = false;
     lam_.clear();
     reduce_items(b);
     const int t = first_open_position();
@@ -1944,7 +2060,27 @@ void Search::run_knapsacks() {
     // fixed pairs only prune); only if none of its items may enter j is it taken over the
     // pairs left open.
     int pick = -1;
-    for (int pass = 0; pass < 2 && pick < 0; ++pass) {
+    // (the first child of a frame of j whose item led its filling: the rest of that filling is
+    // the best filling here, as in the lagrangian's reuse, while its items are all still
+    // candidates of j)
+    std::vector<int> filling;  // the first pass's filling, in rem_'s order
+    if (!st.empty() && st.back().stage == 1 && st.back().bin == j && !st.back().filling.empty()) {
+      const std::vector<int>& pf = st.back().filling;
+      bool still = true;
+      for (std::size_t q = 1; q < pf.size() && still; ++q) {
+        still = !used_[sz(pf[q])] && in_rem_[sz(pf[q])] && may_enter_unfixed(pf[q], j);
+      }
+      if (still) {
+        filling.assign(pf.begin() + 1, pf.end());
+        for (int i : filling) {
+          if (may_enter(i, j)) {
+            pick = i;
+            break;
+          }
+        }
+      }
+    }
+    for (int pass = filling.empty() ? 0 : 1; pass < 2 && pick < 0; ++pass) {
       const bool open_only = pass == 1;
       if (open_only && fixed_out_.empty()) break;
       kp.profits.clear();
@@ -1962,6 +2098,9 @@ void Search::run_knapsacks() {
       if (items.empty()) continue;
       best_filling(kp);
       std::sort(kp_sel_.begin(), kp_sel_.end());
+      if (!open_only) {
+        for (int q : kp_sel_) filling.push_back(items[sz(q)]);
+      }
       for (int q : kp_sel_) {
         if (may_enter(items[sz(q)], j)) {
           pick = items[sz(q)];
@@ -1980,6 +2119,7 @@ void Search::run_knapsacks() {
     }
     f.item = pick;
     f.bin = j;
+    if (!filling.empty() && filling.front() == pick) f.filling = std::move(filling);
     f.saved_from = from_[sz(pick)];
     // symmetry: when j and the knapsacks after it are empty twins (same capacity, same allowed
     // items) and no item is excluded from part of that run, leaving the item out of j leaves

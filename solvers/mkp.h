@@ -20,11 +20,14 @@
 //   knapsacks (subset-sum filling of one knapsack after another, smallest first, the DP's
 //   residual sized to the weight range; a small backtracking packing when that leaves some of
 //   few items out); when every item of it finds a place, the bound is reached and the node is
-//   closed. Often this closes the root. In the knapsack search the knapsacks the split left
-//   short are then refilled each by a 0-1 knapsack over its own items and the items placed
-//   nowhere, and at the root one 0-1 knapsack per knapsack in turn gives another incumbent, as
-//   does a pair exchange (a knapsack refilled from its items, a larger one's and the unplaced
-//   ones, then the larger one from the rest).
+//   closed. Often this closes the root. In the knapsack search it runs while it pays (after
+//   each split that neither closed its node nor improved the incumbent the next one waits
+//   twice as many nodes, up to 64; the fill-count bound likewise), and the knapsacks the split
+//   left short are then refilled each by a 0-1 knapsack over its own items and the items
+//   placed nowhere; at the root one 0-1 knapsack per knapsack in turn gives another
+//   incumbent, as does a pair exchange (a knapsack refilled from its items, a larger one's and
+//   the unplaced ones, then the larger one from the rest). The surrogate is solved with the
+//   incumbent as cutoff (KnapsackOptions::cutoff) and reused by a child with the same items.
 // - fill-count bound (knapsack search): with losses t_i = w_i - p_i a set earns its weight
 //   less its losses; a solution with k_j items in knapsack j fills j at most G_j(k_j) (the
 //   largest sum of exactly k_j weights <= c_j, a bitset per count, or min(c'_j, k_j heaviest)
@@ -33,7 +36,11 @@
 //   knapsacks cannot each be filled by few heavy items (inverse strongly correlated items,
 //   t_i = 10, dissimilar capacities). At the root each count K is also charged the weight its
 //   items lack against the K largest (see mkp_fill_count_bound), which sees a small knapsack
-//   that only light items fill when the K heaviest just exceed the capacity sum.
+//   that only light items fill when the K heaviest just exceed the capacity sum. Nested: for
+//   the t smallest knapsacks B, K items fill B at most D_B(k_B) (their G_j convolved over the
+//   k_B items in B) and the others at most min(the K - k_B heaviest, their capacities), which
+//   sees the same without the deficit's DP (a knapsack of 64 and one of 1,113 among nine of up
+//   to 111,925 at n = 1000: proven at the root, where the surrogate leaves 20 units).
 // - lagrangian bound (few items per knapsack, where the surrogate is weak): relaxing "each
 //   item at most once" with multipliers lambda_i >= 0 leaves one knapsack per knapsack,
 //   UB = sum_i lambda_i + sum_j KP_j(p - lambda); lambda by projected subgradient (Polyak
@@ -46,7 +53,8 @@
 //   search the (item, knapsack) pairs of no solution better than it, and the column
 //   generation runs again on what is left (at most 3 passes). Its multipliers are those of
 //   every node's lagrangian, evaluated once (a child reuses its parent's knapsack solutions
-//   where nothing it holds has changed). On inverse strongly correlated instances with 3 to 5
+//   where nothing it holds has changed, or only its items put into that knapsack since) and
+//   first, before the surrogate, once the column generation converged. On inverse strongly correlated instances with 3 to 5
 //   heavy items per knapsack it is 1 to 8 units above the optimum where the surrogate and
 //   fill-count bounds are 5 to 20 above.
 // - incumbents: greedy by efficiency into the best-fitting knapsack, then local improvement
@@ -190,7 +198,10 @@ std::int64_t mkp_surrogate_bound(const MkpInstance& instance);
 // with t_i = w_i - p_i, max over K and (k_1, .., k_m) summing to K of
 //   min(sum_j G_j(k_j), sum of the K largest weights, sum_j G_j*) - (sum of the K smallest t_i),
 // G_j(k) the largest sum of exactly k weights of items allowed in j not above c_j, G_j* the
-// largest of any number. >= the MKP optimum; strong when t_i is constant (inverse strongly
+// largest of any number; and for every t < m, the t smallest knapsacks B (by capacity) and
+// the rest A, each count K is also held to max over k_B of D_B(k_B) + min(sum of the K - k_B
+// largest weights, sum over A of G_j*), D_B the largest sum_{j in B} G_j(k_j) with
+// sum k_j = k_B. >= the MKP optimum; strong when t_i is constant (inverse strongly
 // correlated items, p_i = w_i - 10). O(sum_j n k_j c_j / 64 + m n^2) time. With exact = false
 // every G_j(k) is relaxed to min(G_j*, the k heaviest weights allowed in j) (weaker, O(m n log n)),
 // as the search does for knapsacks whose exact G_j would cost too much.

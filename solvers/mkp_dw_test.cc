@@ -25,17 +25,6 @@ namespace {
 
 std::size_t sz(int i) { return static_cast<std::size_t>(i); }
 
-// the generator's inverse strongly correlated instance with dissimilar capacities, range 1000
-MkpInstance iscor_dissimilar(int n, int m, std::uint64_t seed) {
-  GeneratorOptions g;
-  g.instance_class = InstanceClass::InverseStronglyCorrelated;
-  g.capacities = CapacityKind::Dissimilar;
-  g.n = n;
-  g.m = m;
-  g.seed = seed;
-  return generate_mkp(g);
-}
-
 std::int64_t uniform(Rng& rng, std::int64_t n) {
   return static_cast<std::int64_t>(rng.uniform_int(static_cast<std::uint64_t>(n)));
 }
@@ -360,7 +349,7 @@ TEST(MkpDw, DpAndCorePricingAgainstBruteForce) {
 // core's state lists grow long near the optimal multipliers, and the default pricing moves to
 // the DP; both bounds stay above the optimum (27466, proven by solve_mkp)
 TEST(MkpDw, AutoPricingMovesToTheDp) {
-  const MkpInstance in = iscor_dissimilar(100, 10, 8);
+  const MkpInstance in = testing_cases::iscor_dissimilar(100, 10, 8);
   const std::vector<std::vector<int>> start = {mkp_heuristic(in).assignment};
   const DwResult automatic = mkp_dw_bound(in, start);
   DwOptions core_o;
@@ -659,7 +648,7 @@ TEST(MkpDw, BadInputThrows) {
 // the same instance and start give the same result (the LP only picks the multipliers, the
 // bound is integer arithmetic)
 TEST(MkpDw, Deterministic) {
-  const MkpInstance in = iscor_dissimilar(40, 6, 5);
+  const MkpInstance in = testing_cases::iscor_dissimilar(40, 6, 5);
   const std::vector<std::vector<int>> start = {mkp_heuristic(in).assignment};
   const DwResult a = mkp_dw_bound(in, start);
   const DwResult b = mkp_dw_bound(in, start);

@@ -247,6 +247,33 @@ TEST(Mkp, FillCountBoundCountsItemsPerKnapsack) {
   EXPECT_GE(mkp_fill_count_bound(restricted), brute_force(restricted));
 }
 
+// the nested fill-count bound: iscor dissimilar n = 1000, m = 10, seed 9 has knapsacks of 64
+// and 1,113 that light items must fill; with all items' loss 10, K items fill at most 64 +
+// 1,113 + the K - 2 (or more) heaviest, below the sum of the capacities 251,852, so the count
+// 299 of the surrogate's optimum (248,872 - 10 = 248,862) is out of reach and the optimum
+// 248,852 is proven at the root (it ran 900 s open before)
+TEST(Mkp, FillCountBoundNestsTheSmallKnapsacks) {
+  const MkpInstance in = testing_cases::iscor_dissimilar(1000, 10, 9);
+  EXPECT_EQ(248872, mkp_surrogate_bound(in));
+  EXPECT_EQ(248852, mkp_fill_count_bound(in, false));
+  MkpOptions o;
+  o.node_limit = 1;
+  const MkpResult r = solve_mkp(in, o);
+  EXPECT_EQ(SolveStatus::Optimal, r.status);
+  EXPECT_EQ(248852, r.value);
+}
+
+// the same at n = 100: iscor dissimilar m = 10 seed 5 (knapsacks of 37 to 1,204 and three of
+// 5,389 to 8,156), whose optimum 26,039 the search proved after 125,511 nodes without it
+TEST(Mkp, FillCountBoundNestedProvesAHardInstance) {
+  const MkpInstance in = testing_cases::iscor_dissimilar(100, 10, 5);
+  MkpOptions o;
+  o.node_limit = 5000;
+  const MkpResult r = solve_mkp(in, o);
+  EXPECT_EQ(SolveStatus::Optimal, r.status);
+  EXPECT_EQ(26039, r.value);  // (in 527 nodes when written)
+}
+
 // the fill-count bound against brute force on thousands of small instances whose loss w - p is
 // the same for every item (inverse strongly correlated, where it is meant to be tight), mixed
 // with other classes and restrictions

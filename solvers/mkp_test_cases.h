@@ -1,5 +1,5 @@
 // Test support: the small generated MKP instances the multiple-knapsack tests cross-check
-// against brute force (not part of the library).
+// against brute force, and larger generated ones (not part of the library).
 #pragma once
 
 #include <cstdint>
@@ -44,6 +44,17 @@ inline std::vector<GeneratedCase> generated_small_cases(std::uint64_t seeds, int
     }
   }
   return out;
+}
+
+// the generator's inverse strongly correlated instance with dissimilar capacities, range 1000
+inline MkpInstance iscor_dissimilar(int n, int m, std::uint64_t seed) {
+  GeneratorOptions g;
+  g.instance_class = InstanceClass::InverseStronglyCorrelated;
+  g.capacities = CapacityKind::Dissimilar;
+  g.n = n;
+  g.m = m;
+  g.seed = seed;
+  return generate_mkp(g);
 }
 
 }  // namespace dta::solvers::testing_cases
