@@ -48,4 +48,14 @@ if(DTA_BUILD_BENCHMARKS)
   target_link_libraries(mkp_benchmark PRIVATE dta_solvers benchmark::benchmark dta_build_flags)
   add_executable(assignment_benchmark assignment_benchmark.cc)
   target_link_libraries(assignment_benchmark PRIVATE dta_solvers benchmark::benchmark dta_build_flags)
+  if(DTA_BUILD_TESTS)
+    # the table path of mkp_benchmark on one small cell, and its flag check
+    add_test(NAME mkp_benchmark.GridCell
+             COMMAND mkp_benchmark --grid=few --class=unc --cap=sim --n=20 --m=5 --seeds=2 --time-limit=30)
+    set_tests_properties(mkp_benchmark.GridCell PROPERTIES
+                         PASS_REGULAR_EXPRESSION "all 2 instances: .*not proven optimal: 0")
+    add_test(NAME mkp_benchmark.BadFlag COMMAND mkp_benchmark --grid=many --n=abc)
+    set_tests_properties(mkp_benchmark.BadFlag PROPERTIES
+                         PASS_REGULAR_EXPRESSION "--n must be an integer >= 1, got 'abc'")
+  endif()
 endif()

@@ -3,7 +3,8 @@
 // Google Benchmark cases (one instance per case, seed 1):
 //   mkp_benchmark --benchmark_filter=Many    regime (a): many items per knapsack
 //   mkp_benchmark --benchmark_filter=Few     regime (b): few items per knapsack
-// Tables (median and max over seeds per cell, proven optimal or not), run by hand:
+// Tables (median and max over seeds per cell, proven optimal or not), run by hand (--help
+// lists the flags; a bad value exits with status 2 naming the flag):
 //   mkp_benchmark --grid=many [--seeds=10] [--time-limit=60]
 //   mkp_benchmark --grid=few  [--seeds=3]  [--time-limit=60]
 // (restrict a table with --class=unc --cap=sim --n=20 --m=10; --lr-node=K sets the lagrangian
@@ -176,7 +177,11 @@ int run_grid(const std::string& which, int seeds, double time_limit, const GridF
       }
     }
   }
-  if (all.empty()) return 0;
+  if (all.empty()) {
+    std::fprintf(stderr, "mkp_benchmark: no cell of the %s grid matches --class, --cap, --n and --m\n",
+                 which.c_str());
+    return 2;
+  }
   std::sort(all.begin(), all.end());
   std::sort(all_cpu.begin(), all_cpu.end());
   std::printf(
@@ -188,6 +193,32 @@ int run_grid(const std::string& which, int seeds, double time_limit, const GridF
 }
 
 }  // namespace
+
+constexpr const char* kUsage =
+    "mkp_benchmark: Google Benchmark cases (--benchmark_filter=Many|Few, the flags below), or\n"
+    "a table of median and max times per cell over seeds (--grid=...):\n"
+    "  --grid=many|few      the many-items or the few-items grid of issue 5\n"
+    "  --seeds=K            seeds 1..K per cell (10 for many, 3 for few)\n"
+    "  --time-limit=S       wall seconds per instance (60)\n"
+    "  --class=C --cap=sim|dis --n=N --m=M   only the cells that match\n"
+    "  --lr-node=K          lagrangian iterations per node\n"
+    "  --lr-node-dw=K       the same after a converged root column generation\n"
+    "  --dw-rounds=K        root column generation rounds (0: off)\n"
+    "  --no-dw-fixing       no reduced-cost fixing after it\n"
+    "  --dw-pricing=auto|core|dp   how its pricing knapsacks are solved\n"
+    "  --verbose            a line per instance\n"
+    "  --dump=DIR           write every instance to DIR/CLASS-CAP-N-M-SEED.mkp\n";
+
+// the integer of a flag's value, or exit 2 naming the flag
+int int_flag(const char* flag, const char* value, int lowest) {
+  char* end = nullptr;
+  const long v = std::strtol(value, &end, 10);
+  if (end == value || *end != '\0' || v < lowest || v > 1'000'000'000) {
+    std::fprintf(stderr, "mkp_benchmark: %s must be an integer >= %d, got '%s'\n", flag, lowest, value);
+    std::exit(2);
+  }
+  return static_cast<int>(v);
+}
 
 int main(int argc, char** argv) {
   std::string grid;
@@ -201,15 +232,15 @@ int main(int argc, char** argv) {
     } else if (std::strncmp(argv[i], "--cap=", 6) == 0) {
       filter.cap = argv[i] + 6;
     } else if (std::strncmp(argv[i], "--n=", 4) == 0) {
-      filter.n = std::atoi(argv[i] + 4);
+      filter.n = int_flag("--n", argv[i] + 4, 1);
     } else if (std::strncmp(argv[i], "--m=", 4) == 0) {
-      filter.m = std::atoi(argv[i] + 4);
+      filter.m = int_flag("--m", argv[i] + 4, 1);
     } else if (std::strncmp(argv[i], "--lr-node=", 10) == 0) {
-      filter.lr_node = std::atoi(argv[i] + 10);
+      filter.lr_node = int_flag("--lr-node", argv[i] + 10, 0);
     } else if (std::strncmp(argv[i], "--lr-node-dw=", 13) == 0) {
-      filter.lr_node_dw = std::atoi(argv[i] + 13);
+      filter.lr_node_dw = int_flag("--lr-node-dw", argv[i] + 13, 0);
     } else if (std::strncmp(argv[i], "--dw-rounds=", 12) == 0) {
-      filter.dw_rounds = std::atoi(argv[i] + 12);
+      filter.dw_rounds = int_flag("--dw-rounds", argv[i] + 12, 0);
     } else if (std::strcmp(argv[i], "--no-dw-fixing") == 0) {
       filter.dw_fixing = false;
     } else if (std::strncmp(argv[i], "--dw-pricing=", 13) == 0) {
@@ -231,12 +262,25 @@ int main(int argc, char** argv) {
     } else if (std::strncmp(argv[i], "--grid=", 7) == 0) {
       grid = argv[i] + 7;
     } else if (std::strncmp(argv[i], "--seeds=", 8) == 0) {
-      seeds = std::atoi(argv[i] + 8);
+      seeds = int_flag("--seeds", argv[i] + 8, 1);
     } else if (std::strncmp(argv[i], "--time-limit=", 13) == 0) {
-      time_limit = std::atof(argv[i] + 13);
+      char* end = nullptr;
+      time_limit = std::strtod(argv[i] + 13, &end);
+      if (end == argv[i] + 13 || *end != '\0' || !(time_limit > 0.0) || time_limit > 1e9) {
+        std::fprintf(stderr, "mkp_benchmark: --time-limit must be a number of seconds > 0, got '%s'\n",
+                     argv[i] + 13);
+        return 2;
+      }
+    } else if (std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0) {
+      std::fputs(kUsage, stdout);
+      rest.push_back(argv[i]);
     } else {
       rest.push_back(argv[i]);
     }
+  }
+  if (!grid.empty() && grid != "many" && grid != "few") {
+    std::fprintf(stderr, "mkp_benchmark: --grid must be many or few, got '%s'\n", grid.c_str());
+    return 2;
   }
   if (!grid.empty())
     return run_grid(grid, seeds > 0 ? seeds : (grid == "many" ? 10 : 3), time_limit, filter);
