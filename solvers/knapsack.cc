@@ -201,8 +201,11 @@ class CoreSolver {
  public:
   CoreSolver(Reduced& r, const KnapsackInstance& instance, const KnapsackOptions& options, Clock::time_point start)
       : r_(r), instance_(instance), items_(r.items), c_(r.capacity), options_(options), start_(start) {
+    // (held to the profit sum, which nothing beats anyway, so that floor_ + 1 cannot overflow)
     constexpr std::int64_t kLowest = std::numeric_limits<std::int64_t>::min();
-    if (options.cutoff > kLowest + r.forced_profit) floor_ = options.cutoff - r.forced_profit;
+    if (options.cutoff > kLowest + r.forced_profit) {
+      floor_ = std::min(options.cutoff - r.forced_profit, r.profit_sum);
+    }
   }
 
   KnapsackResult run();

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "model/error.h"
@@ -144,9 +145,10 @@ TEST_P(KnapsackBruteForce, CutoffKeepsTheOptimumOrBoundsIt) {
   for (std::uint64_t s = 1; s <= 800; ++s) {
     const KnapsackInstance kp = small_instance(GetParam(), s, rng);
     const std::int64_t opt = brute_force(kp);
-    for (std::int64_t delta : {-1000, -3, -1, 0, 1, 4}) {
+    constexpr std::int64_t kMost = std::numeric_limits<std::int64_t>::max();
+    for (std::int64_t cutoff : {opt - 1000, opt - 3, opt - 1, opt, opt + 1, opt + 4, kMost}) {
       KnapsackOptions o;
-      o.cutoff = opt + delta;
+      o.cutoff = cutoff;
       // (with the cardinality bound from the start too: its limits use the cutoff as well)
       for (std::int64_t card : {20'000, 0}) {
         o.cardinality_bound_states = card;
@@ -154,7 +156,7 @@ TEST_P(KnapsackBruteForce, CutoffKeepsTheOptimumOrBoundsIt) {
         SCOPED_TRACE(testing::Message() << "seed " << s << " n " << kp.size() << " c " << kp.capacity
                                         << " cutoff " << o.cutoff << " card " << card);
         expect_consistent(kp, r);
-        if (delta < 0) {
+        if (cutoff < opt) {
           EXPECT_EQ(SolveStatus::Optimal, r.status);
           EXPECT_EQ(opt, r.value);
           EXPECT_EQ(opt, r.upper_bound);
