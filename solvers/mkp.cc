@@ -992,8 +992,7 @@ class Search {
   bool aborted_ = false;
 
   // scratch
-  std::vector<int> rem_;
-  std::vector<std::uint8_t> in_rem_;  // per core item: in rem_
+  std::vector<int> rem_;  // (ascending)
   std::vector<std::int64_t> red_;
   std::vector<std::int64_t> wlist_;
   std::vector<std::uint64_t> bits_;
@@ -1180,8 +1179,6 @@ std::int64_t Search::evaluate(int k) {
     }
   }
   first_item_ = rem_.empty() ? c_.n : rem_[0];
-  in_rem_.assign(sz(c_.n), 0);
-  for (int i : rem_) in_rem_[sz(i)] = 1;
   if (rem_.empty()) {
     consider(bin_, value_);
     return value_;
@@ -2068,7 +2065,8 @@ void Search::run_knapsacks() {
       const std::vector<int>& pf = st.back().filling;
       bool still = true;
       for (std::size_t q = 1; q < pf.size() && still; ++q) {
-        still = !used_[sz(pf[q])] && in_rem_[sz(pf[q])] && may_enter_unfixed(pf[q], j);
+        still = !used_[sz(pf[q])] && may_enter_unfixed(pf[q], j) &&
+                std::binary_search(rem_.begin(), rem_.end(), pf[q]);
       }
       if (still) {
         filling.assign(pf.begin() + 1, pf.end());
