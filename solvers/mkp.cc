@@ -1010,8 +1010,19 @@ class Search {
   CountBoundScratch cb_scratch_;
   bool cb_useful_ = true;
   std::int64_t cb_tries_ = 0, cb_gains_ = 0;
-  std::int64_t cb_wait_ = 0, cb_every_ = 1;  // nodes since the last try, and between tries
-  std::int64_t split_wait_ = 0, split_every_ = 1;  // the same for the split
+  // a step of evaluate that runs while it pays: after each try that did not, the next one waits
+  // twice as many calls (up to 64); after one that did, the next call tries again
+  struct Backoff {
+    std::int64_t wait = 0;   // calls since the last try
+    std::int64_t every = 1;  // calls between tries
+    bool due() {
+      if (++wait < every) return false;
+      wait = 0;
+      return true;
+    }
+    void paid(bool yes) { every = yes ? 1 : std::min<std::int64_t>(2 * every, 64); }
+  };
+  Backoff cb_backoff_, split_backoff_;  // the fill-count bound's and the split's
   // the surrogate knapsack of a node: its items (a count: see evaluate), capacity, bound
   // (relative to value_) and solution
   struct Surrogate {
@@ -1281,9 +1292,7 @@ std::int64_t Search::evaluate(int k) {
   // whole surrogate nor improved the incumbent the next one waits twice as many nodes (up to
   // 64), after one that did the next node splits again (on iscor m = 10, n = 100 dissimilar
   // seed 5 it ran at 125,000 nodes and never succeeded, at 40 % of the time)
-  const bool split_now = !knapsacks_mode_ || nodes <= 1 || ++split_wait_ >= split_every_;
-  if (opt_.bound_and_bound && split_now) {
-    split_wait_ = 0;
+  if (opt_.bound_and_bound && (!knapsacks_mode_ || nodes <= 1 || split_backoff_.due())) {
     const std::int64_t before = best_value;
     // bound and bound: split the surrogate solution into the knapsacks
     const bool full = split(sel);
@@ -1302,7 +1311,7 @@ std::int64_t Search::evaluate(int k) {
     if (!full && knapsacks_mode_ && first_root) sequential_fill();
     if (!full) v += greedy_fill(c_, bin, pres_, rem_);
     consider(bin, v);
-    split_every_ = full || best_value > before ? 1 : std::min<std::int64_t>(2 * split_every_, 64);
+    split_backoff_.paid(full || best_value > before);
     if (bound <= best_value) return bound;
   }
   // the Dantzig-Wolfe bound at the root of the knapsack search (its multipliers start the
@@ -1319,8 +1328,7 @@ std::int64_t Search::evaluate(int k) {
   // the fill-count bound (knapsack search only; dropped when 64 tries gained nothing, and like
   // the split waiting twice as many nodes after each try that did not close its node: on
   // iscor m = 10, n = 100 dissimilar seed 5, after the lagrangian, it closed 31 of 60,000)
-  if (knapsacks_mode_ && opt_.count_bound && cb_useful_ && (nodes <= 1 || ++cb_wait_ >= cb_every_)) {
-    cb_wait_ = 0;
+  if (knapsacks_mode_ && opt_.count_bound && cb_useful_ && (nodes <= 1 || cb_backoff_.due())) {
     cb_cand_.resize(sz(c_.m));
     for (int j = 0; j < c_.m; ++j) {
       cb_cand_[sz(j)].clear();
@@ -1343,7 +1351,7 @@ std::int64_t Search::evaluate(int k) {
         bound = value_ + cb;
       }
       if (cb_tries_ >= 64 && cb_gains_ == 0) cb_useful_ = false;
-      cb_every_ = bound <= best_value ? 1 : std::min<std::int64_t>(2 * cb_every_, 64);
+      cb_backoff_.paid(bound <= best_value);
       if (bound <= best_value) return bound;
     }
   }

@@ -88,6 +88,13 @@ std::vector<int> same_items_groups(const MkpInstance& in) {
   return group;
 }
 
+// per group head (as in same_items_groups), its knapsacks in index order; empty elsewhere
+std::vector<std::vector<int>> group_members(const std::vector<int>& group) {
+  std::vector<std::vector<int>> members(group.size());
+  for (std::size_t j = 0; j < group.size(); ++j) members[sz(group[j])].push_back(static_cast<int>(j));
+  return members;
+}
+
 // the master LP: one row per item, then one per knapsack, all <= 1; maximised
 class Master {
  public:
@@ -189,12 +196,9 @@ DwResult mkp_dw_bound(const MkpInstance& in, const std::vector<std::vector<int>>
   // the core is far cheaper.)
   const std::vector<int> group = same_items_groups(in);
   // per group (at its head): its knapsacks and their capacities, in index order
-  std::vector<std::vector<int>> members(sz(m));
+  const std::vector<std::vector<int>> members = group_members(group);
   std::vector<std::vector<std::int64_t>> caps(sz(m));
-  for (int j = 0; j < m; ++j) {
-    members[sz(group[sz(j)])].push_back(j);
-    caps[sz(group[sz(j)])].push_back(in.capacities[sz(j)]);
-  }
+  for (int j = 0; j < m; ++j) caps[sz(group[sz(j)])].push_back(in.capacities[sz(j)]);
   std::vector<std::int64_t> core_states(sz(m), -1);  // per group: the last round's (-1: none yet)
   std::vector<std::vector<int>> best_sel(sz(m));
   KnapsackInstance kp;
@@ -369,13 +373,10 @@ std::vector<std::vector<bool>> mkp_dw_fixing(const MkpInstance& in, const DwResu
   std::vector<std::int64_t> fwd;   // positive items ..t-1 within c
   std::vector<std::vector<std::int64_t>> shortfall(sz(m));  // per knapsack, per item (-1: fits not)
   std::vector<std::int64_t> best(sz(m), 0);                 // per knapsack: its best filling
-  std::vector<int> members;
+  const std::vector<std::vector<int>> members_of = group_members(group);
   for (int g = 0; g < m; ++g) {
     if (group[sz(g)] != g) continue;
-    members.clear();
-    for (int j = 0; j < m; ++j) {
-      if (group[sz(j)] == g) members.push_back(j);
-    }
+    const std::vector<int>& members = members_of[sz(g)];
     const std::vector<int>& pg = pos[sz(g)];
     const std::size_t P = pg.size();
     const std::size_t C = static_cast<std::size_t>(in.capacities[sz(g)]) + 1;
