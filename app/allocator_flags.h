@@ -1,4 +1,4 @@
-// The flags of the communication range and of the baselines' parameters (issue 10), shared by
+// The flags of the communication range and of the baselines' parameters, shared by
 // `dta run` / `verify` / `utility` and `dta bench`: each unset flag leaves the option as it was.
 #pragma once
 

@@ -173,7 +173,7 @@ void add_bench_commands(CLI::App& root, const GlobalOptions& global) {
   // generate
   auto gen_args = std::make_shared<GenerateArgs>();
   CLI::App* gen = root.add_subcommand(
-      "generate", "write random scenarios of SPEC 9 and a manifest (also the study's form: TASKS ROBOTS CAPS CENTRAL)");
+      "generate", "write random scenarios (docs/model.md#scenario-generation) and a manifest (also the study's form: TASKS ROBOTS CAPS CENTRAL)");
   gen->add_option("args", gen_args->positional, "the study's positional form: TASKS ROBOTS CAPS CENTRAL(0|1)");
   // an option given with an empty value is an error, not the default
   const CLI::Validator not_empty([](std::string& v) { return v.empty() ? std::string("empty value") : std::string(); },

@@ -1,5 +1,5 @@
 // `dta oracle`, `dta gap`, `dta hardness`: plans of the oracles, optimality gaps of the
-// allocators against valid bounds, and how hard the instances are (SPEC 7).
+// allocators against valid bounds, and how hard the instances are (docs/model.md#models-oracles-and-bounds).
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -606,7 +606,7 @@ void add_oracle_commands(CLI::App& root, const GlobalOptions& global) {
 
     auto r = std::make_shared<ReduceArgs>();
     CLI::App* red = hard->add_subcommand(
-        "reduce", "SPEC 7.1's reduction: MKP instances become one-base scenarios; the exact oracle must return the MKP optimum");
+        "reduce", "the reduction of docs/model.md#knapsack-view: MKP instances become one-base scenarios; the exact oracle must return the MKP optimum");
     red->add_option("--file", r->file, "one MKP instance file (solvers/instance_io.h) instead of generated ones")
         ->check(CLI::ExistingFile);
     red->add_option("--write-scenario", r->write_scenario, "with --file: write the scenario here");

@@ -1,4 +1,4 @@
-// `dta run`, `dta verify`, `dta utility`: the simulator from the command line (SPEC 6, 8, 10).
+// `dta run`, `dta verify`, `dta utility`: the simulator from the command line (docs/model.md#simulation, #metrics, #verification-scenarios).
 #include <algorithm>
 #include <cstdio>
 #include <exception>
@@ -433,7 +433,7 @@ void add_run_commands(CLI::App& root, const GlobalOptions& global) {
   // dta verify
   {
     auto f = std::make_shared<VerifyFlags>();
-    CLI::App* cmd = root.add_subcommand("verify", "run the eight verification scenarios of SPEC 10 with UF; PASS/FAIL each");
+    CLI::App* cmd = root.add_subcommand("verify", "run the eight verification scenarios of docs/model.md#verification-scenarios with UF; PASS/FAIL each");
     cmd->add_option("--dir", f->dir, "folder with the scenario files (default: DATA_DIR/verification)")
         ->check(CLI::ExistingDirectory);
     add_sim_flags(cmd, f->sim);

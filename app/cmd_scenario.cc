@@ -1,5 +1,5 @@
 // `dta scenario check FILE...` and `dta scenario show FILE`: parse, validate, summarise and
-// print scenario files (SPEC 4).
+// print scenario files (docs/model.md#scenario-files).
 #include <charconv>
 #include <cmath>
 #include <iostream>
@@ -31,7 +31,7 @@ void add_area_flags(CLI::App* cmd, AreaFlags& flags) {
       "--area", flags.area,
       "area WxH that scenario coordinates are checked against when a file has no area<w,h> "
       "(default: the configuration's World.Width x World.Height, else 800x600)");
-  cmd->add_option("--config", flags.config, "configuration file (SPEC 5) giving the default area");
+  cmd->add_option("--config", flags.config, "configuration file (docs/model.md#configuration-files) giving the default area");
   cmd->add_flag("--normalize-weights", flags.normalize,
                 "scale the configuration's utility weights to sum to 1 instead of rejecting them");
 }
@@ -107,7 +107,7 @@ std::string summary(const Scenario& s, const UtilityFunction& uf) {
 }  // namespace
 
 void add_scenario_commands(CLI::App& root, const GlobalOptions& global) {
-  CLI::App* scenario = root.add_subcommand("scenario", "check and show scenario files (SPEC 4)");
+  CLI::App* scenario = root.add_subcommand("scenario", "check and show scenario files (docs/model.md#scenario-files)");
   scenario->require_subcommand(1);
 
   // dta scenario check FILE...

@@ -58,7 +58,7 @@ void BM_Run200x2000(benchmark::State& state) {
 }
 BENCHMARK(BM_Run200x2000)->DenseRange(0, 3)->Unit(benchmark::kMillisecond)->Iterations(1);
 
-// a slice of the study's comparison suite (SPEC 9): every (tasks, robots) pair of the four
+// a slice of the study's comparison suite (docs/model.md#scenario-generation): every (tasks, robots) pair of the four
 // families, scenarios 0..1 of each set, with one allocator; reports the mean time per run
 void BM_StudySuiteSlice(benchmark::State& state) {
   const auto kind = static_cast<AllocatorKind>(state.range(0));

@@ -31,7 +31,7 @@ GeneratorFamily gen(CapabilityMode mode, bool central = false, Capability cap = 
   return g;
 }
 
-// the four families of the study's comparison (SPEC 9)
+// the four families of the study's comparison (docs/model.md#scenario-generation)
 SuiteFamily homogeneous() {
   return {"homogeneous", "Homogeneous (BOMB)", gen(CapabilityMode::Single)};
 }
@@ -113,7 +113,7 @@ std::vector<SuiteDef> build_suites() {
     }
   }
   proximity.notes = {
-      "SPEC 3: when every other term is equal (one capability, one priority, as in the homogeneous family), any "
+      "docs/model.md#utility-function: when every other term is equal (one capability, one priority, as in the homogeneous family), any "
       "increasing proximity function ranks tasks by distance alone, so m and s change nothing there; they matter "
       "only where proximity trades off against priority, suitability or rarity."};
   out.push_back(proximity);
@@ -130,7 +130,7 @@ std::vector<SuiteDef> build_suites() {
 
   SuiteDef allocators;
   allocators.name = "allocators";
-  allocators.title = "Every allocator: the study's four and issue 10's baselines";
+  allocators.title = "Every allocator: the study's four and the literature's baselines";
   allocators.description =
       "UF, RS, CNP, KS, greedy, hungarian, SSI, uf-intent and CBBA on the four families x tasks 1..100 x robots 1..10";
   allocators.families = comparison.families;

@@ -1,4 +1,4 @@
-// The study's experiments (SPEC 9) as named suites, defined as data: families of generated
+// The study's experiments (docs/model.md#scenario-generation) as named suites, defined as data: families of generated
 // scenarios, the (tasks, robots) sets, and the allocator / parameter variants to run on each.
 //
 //   const dta::SuiteDef& suite = dta::find_suite("comparison");
@@ -8,7 +8,7 @@
 //
 // Suites: comparison (UF, RS, CNP, KS on the four families), weights (the five weight sets with
 // UF), proximity (linear against nine sigmoid (m, s) settings with UF), knapsack (UF against KS
-// on the homogeneous family), allocators (every allocator, the study's nine and issue 10's
+// on the homogeneous family), allocators (every allocator, the study's nine and the literature's
 // baselines, on the four families), range (UF, CNP, CBBA, uf-intent at a few communication ranges).
 #pragma once
 
@@ -73,7 +73,7 @@ struct SuiteRunOptions {
   void validate() const;
 };
 
-// the metric columns of a run (SPEC 8) and their values from a simulator result
+// the metric columns of a run (docs/model.md#metrics) and their values from a simulator result
 std::vector<MetricColumn> run_metric_columns();
 std::vector<std::optional<double>> run_metric_values(const RunResult& result);
 

@@ -1,4 +1,4 @@
-// The seven capabilities of SPEC 1 with their file names and short names, and a small set type.
+// The seven capabilities of docs/model.md#entities with their file names and short names, and a small set type.
 #pragma once
 
 #include <array>
@@ -30,7 +30,7 @@ inline constexpr int index_of(Capability c) { return static_cast<int>(c); }
 
 // The name used in scenario files, e.g. "ELECTRO_OPTICAL".
 std::string_view file_name(Capability c);
-// The short name of SPEC 2, e.g. "EO".
+// The short name of docs/model.md#capabilities, e.g. "EO".
 std::string_view short_name(Capability c);
 // Parses a file name or a short name (exact, upper case); nullopt if it is neither.
 std::optional<Capability> parse_capability(std::string_view name);

@@ -1,4 +1,4 @@
-// Capability data of SPEC 2: the UAV survey (rarity derived from its counts) and the
+// Capability data of docs/model.md#capabilities: the UAV survey (rarity derived from its counts) and the
 // suitability matrix, both loaded from data files (defaults under data/).
 #pragma once
 

@@ -1,4 +1,4 @@
-// Configuration files of SPEC 5. Format:
+// Configuration files of docs/model.md#configuration-files. Format:
 //   - one `key = value` a line; spaces around both are dropped; `#` starts a comment anywhere
 //     on a line; blank lines are ignored;
 //   - `name.N` keys (N = 0, 1, 2, ...) form the lists MobileRobotType, ScenarioFileName and
@@ -182,7 +182,7 @@ class ConfigReader {
       config_.ignored_keys.push_back(k);
     else
       fail(e.line,
-           "unknown key '" + k + "' (see SPEC 5 for the keys; a typo would silently run defaults)");
+           "unknown key '" + k + "' (see docs/model.md#configuration-files for the keys; a typo would silently run defaults)");
   }
 
   int cycles(const Entry& e) const {

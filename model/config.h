@@ -1,4 +1,4 @@
-// Configuration files of SPEC 5: the study's `key = value` format with `name.N` lists.
+// Configuration files of docs/model.md#configuration-files: the study's `key = value` format with `name.N` lists.
 #pragma once
 
 #include <optional>
@@ -39,7 +39,7 @@ struct ConfigOptions {
 StudyConfig parse_config(std::string_view text, const std::string& source, const ConfigOptions& options = {});
 StudyConfig read_config_file(const std::string& path, const ConfigOptions& options = {});
 
-// The configuration in canonical form: every key of SPEC 5 with its value (numbers in the
+// The configuration in canonical form: every key of docs/model.md#configuration-files with its value (numbers in the
 // shortest form that reads back exactly), lists indexed from 0, ignored keys listed with an
 // empty value. parse_config(write_config(c)) gives c back (places in `Located` aside).
 std::string write_config(const StudyConfig& config);

@@ -141,7 +141,7 @@ TEST(Config, CommentsSpacesAndListOrder) {
 
 TEST(Config, UnknownKeysAreErrorsWithTheirLine) {
   EXPECT_EQ(
-      "c.cfg:2: unknown key 'MobileRobot.ProximityWieght' (see SPEC 5 for the keys; a typo would "
+      "c.cfg:2: unknown key 'MobileRobot.ProximityWieght' (see docs/model.md#configuration-files for the keys; a typo would "
       "silently run "
       "defaults)",
       config_error("AppMaxCycles = 10\nMobileRobot.ProximityWieght = 0.5\n"));

@@ -1,4 +1,4 @@
-// The writer of configuration files (SPEC 5), the inverse of parse_config.
+// The writer of configuration files (docs/model.md#configuration-files), the inverse of parse_config.
 #include <charconv>
 #include <string>
 
@@ -28,7 +28,7 @@ void list(std::string& out, std::string_view name, const std::vector<std::string
 }  // namespace
 
 std::string write_config(const StudyConfig& c) {
-  std::string out = "# dta configuration (SPEC 5), canonical form\n";
+  std::string out = "# dta configuration (docs/model.md#configuration-files), canonical form\n";
   std::vector<std::string> allocators;
   for (const Located& a : c.allocators) allocators.push_back(a.value);
   list(out, "MobileRobotType", allocators);

@@ -1,4 +1,4 @@
-// Random scenarios of SPEC 9, as the study generated them for its experiments.
+// Random scenarios of docs/model.md#scenario-generation, as the study generated them for its experiments.
 //
 // A family fixes how capabilities are drawn (one given capability for everyone, one random
 // capability per robot and task, or two distinct random ones per robot) and whether robots
@@ -54,7 +54,7 @@ struct GeneratorFamily {
 // throws dta::Error listing the valid values.
 GeneratorFamily parse_capability_mode(std::string_view text, bool central, Area area = {});
 
-// the time windows of SPEC 9 (cycles)
+// the time windows of docs/model.md#scenario-generation (cycles)
 inline constexpr double kTaskAppearWindow = 2500.0;  // tasks appear in [0, 2500)
 inline constexpr double kRobotEnterWindow = 500.0;   // robots enter in [0, 500)
 

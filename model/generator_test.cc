@@ -107,7 +107,7 @@ TEST(Generator, SameKeySameScenarioOtherIndexOther) {
   EXPECT_NE(scenario_seed(k, 9), scenario_seed(k3, 9));
 }
 
-// ---- the distributions of SPEC 9 ----
+// ---- the distributions of docs/model.md#scenario-generation ----
 
 TEST(GeneratorStatistics, TimesPositionsHeadingsAreUniform) {
   // 200 scenarios x 100 tasks = 20000 tasks, 200 x 50 = 10000 robots

@@ -1,4 +1,4 @@
-// Tasks, robots and scenarios (SPEC 1 and 4) as immutable values.
+// Tasks, robots and scenarios (docs/model.md#entities and #scenario-files) as immutable values.
 //
 // A scenario is the list of timed commands of a scenario file, in file order, plus the
 // area. Ids are dense: the k-th robot to enter has RobotId{k}, the k-th task introduced
@@ -37,7 +37,7 @@ struct Robot {
   friend bool operator==(const Robot&, const Robot&) = default;
 };
 
-// the five commands of SPEC 4
+// the five commands of docs/model.md#scenario-files
 struct RobotEnters {
   RobotId robot;
   friend bool operator==(const RobotEnters&, const RobotEnters&) = default;
@@ -95,8 +95,8 @@ class Scenario {
   std::vector<Event> events_;
 };
 
-// Scenario files (SPEC 4). `source` names the input in error messages ("file:line:column: ...").
-// The grammar and the choices where SPEC 4 is silent (e.g. `with speed<v>` may be omitted) are
+// Scenario files (docs/model.md#scenario-files). `source` names the input in error messages ("file:line:column: ...").
+// The grammar and the choices where docs/model.md#scenario-files is silent (e.g. `with speed<v>` may be omitted) are
 // written at the top of model/scenario_io.cc.
 // `default_area` applies when the file has no `area<w,h>.` command.
 Scenario parse_scenario(std::string_view text, const std::string& source, Area default_area = {});

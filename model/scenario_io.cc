@@ -1,4 +1,4 @@
-// Scenario files of SPEC 4: a hand-written single-pass parser and the canonical writer.
+// Scenario files of docs/model.md#scenario-files: a hand-written single-pass parser and the canonical writer.
 //
 // Grammar (between any two tokens: spaces, tabs, newlines and whole `#` comment lines):
 //   file     := [area] command*                       (at least one command)
@@ -13,7 +13,7 @@
 //                  'with' priority 'requiring' caps
 //   point    := 'pt' '<' x ',' y '>';  priority := 'priority' '<' p '>'
 //   caps     := 'capability' '<' name (',' name)* '>'
-// Choices where SPEC 4 is silent:
+// Choices where docs/model.md#scenario-files is silent:
 //   - `with speed<v>` may be omitted (the configured default speed then applies); the robot's
 //     capabilities then follow `heading<h>` as `with capability<...>` or `and capability<...>`.
 //   - the `.` that ends a command must follow its last `>` (or `fails`) on the same line, with

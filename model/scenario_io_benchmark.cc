@@ -1,4 +1,4 @@
-// Speed of the scenario file parser and writer (SPEC 4): commands per second on files of
+// Speed of the scenario file parser and writer (docs/model.md#scenario-files): commands per second on files of
 // growing size, and bytes per second on one 50 MB line, to show both are linear.
 //   build-*/model/scenario_io_benchmark --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>

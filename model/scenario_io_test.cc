@@ -291,7 +291,7 @@ TEST_F(HugeLine, UnterminatedHugeCommandIsATruncation) {
             msg);
 }
 
-// ---- the shipped verification scenarios (SPEC 10) ----
+// ---- the shipped verification scenarios (docs/model.md#verification-scenarios) ----
 
 // Each file is valid, and under the default utility each robot's first choice from where it
 // enters is the task its header names (the simulator's `dta verify` checks the whole run).

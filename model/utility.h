@@ -1,7 +1,7 @@
-// The utility function of SPEC 3:
+// The utility function of docs/model.md#utility-function:
 //   U(a,t) = w_d D(d) + w_p P(p) + w_s S(a,t) + w_r R(a,t)  if eligible, else 0,
 // eligible meaning S(a,t) > 0, d <= D_max and d <= remaining energy.
-// Multi-capability suitability and rarity follow SPEC 2.2's decision.
+// Multi-capability suitability and rarity follow the decision of docs/model.md#suitability.
 #pragma once
 
 #include <optional>
@@ -103,7 +103,7 @@ class UtilityFunction {
   const CapabilityData* data_;
 };
 
-// The tie rule of SPEC 3: a beats b if u_a > u_b + 1e-12, or |u_a - u_b| <= 1e-12 and a's id is lower.
+// The tie rule of docs/model.md#utility-function: a beats b if u_a > u_b + 1e-12, or |u_a - u_b| <= 1e-12 and a's id is lower.
 inline constexpr double kUtilityTieTolerance = 1e-12;
 inline bool utility_better(double u_a, TaskId a, double u_b, TaskId b) {
   if (u_a > u_b + kUtilityTieTolerance) return true;

@@ -264,7 +264,7 @@ TEST(UtilityEligibility, SuitabilityZeroIsNotEligible) {
 }
 
 TEST_F(UtilityTest, RarityVerificationScenarioPrefersTheBombTask) {
-  // SPEC 10 rarity: robot BOMB+MISSILE at (200,200); T1 BOMB at (100,100), T2 MISSILE at (300,300)
+  // docs/model.md#verification-scenarios rarity: robot BOMB+MISSILE at (200,200); T1 BOMB at (100,100), T2 MISSILE at (300,300)
   const double d1 = distance({200, 200}, {100, 100}), d2 = distance({200, 200}, {300, 300});
   ASSERT_EQ(d1, d2);
   const CapabilitySet robot{C::Bomb, C::Missile};
@@ -278,7 +278,7 @@ TEST_F(UtilityTest, RarityVerificationScenarioPrefersTheBombTask) {
 }
 
 TEST_F(UtilityTest, CapabilityVerificationScenarioPrefersTheExactMatch) {
-  // SPEC 10 capability: robot EO; T1 needs EO (S = 1), T2 needs IR (S = 0.25), same distance
+  // docs/model.md#verification-scenarios capability: robot EO; T1 needs EO (S = 1), T2 needs IR (S = 0.25), same distance
   const double d = distance({200, 200}, {100, 100});
   const double u1 = uf_.evaluate({C::ElectroOptical}, {C::ElectroOptical}, 1, d, 1500).total;
   const double u2 = uf_.evaluate({C::ElectroOptical}, {C::InfraRed}, 1, d, 1500).total;

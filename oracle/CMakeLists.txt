@@ -1,4 +1,4 @@
-# oracle: scenarios turned into solver models, solver answers into plans (SPEC 7).
+# oracle: scenarios turned into solver models, solver answers into plans (docs/model.md#models-oracles-and-bounds).
 add_library(dta_oracle
   plan.cc
   firstfit.cc

@@ -1,5 +1,5 @@
 // Valid upper bounds on what any allocator, online or offline, completes in a scenario
-// (SPEC 7.2), in the profit units of oracle/models.h (tasks, or 60/p per task).
+// (docs/model.md#upper-bounds), in the profit units of oracle/models.h (tasks, or 60/p per task).
 //
 // - eligible: the profit of the tasks some robot is suitable for (nothing else can be done).
 // - matching: a b-matching relaxation of the bound model. Robot j can complete at most k_j
@@ -7,7 +7,7 @@
 //   the best set of (task, robot) pairs with each task once and robot j at most k_j times is
 //   then a bound. Counted tasks: CSparse's maximum transversal on tasks x robot copies;
 //   priority profits: a maximum-weight assignment (solvers/assignment.h) on the same graph.
-//   Note that a plain matching (one task per robot) bounds only one moment (SPEC 7.4), never
+//   Note that a plain matching (one task per robot) bounds only one moment (docs/model.md#assignment-model), never
 //   a whole run; the copies are what makes it a bound on the run.
 // - mkp: the bound model MKP (nearest-predecessor weights, rounded weights down and capacity
 //   up) solved by solvers::solve_mkp; its proven upper bound (the optimum when Optimal).

@@ -1,4 +1,4 @@
-// The study's `firstfit` oracle (SPEC 7.3) over the star model of SPEC 7.1.
+// The study's `firstfit` oracle (docs/model.md#oracles) over the star model of docs/model.md#knapsack-view.
 //
 // Problem: give each robot j a set of tasks whose star weights w_ij = distance(initial
 // position of j, task i) sum to at most its capacity (the endurance E), a task only to a robot
@@ -11,7 +11,7 @@
 //   dta::Plan plan = dta::plan_firstfit(scenario, f, 1500.0);
 //   // plan.robots[j]: the tasks of robot j in the order they were placed
 //
-// Reference: the source study's KnapSackMobileRobot oracle (2008), restated in SPEC 7.3.
+// Reference: the source study's KnapSackMobileRobot oracle (2008), restated in docs/model.md#oracles.
 #pragma once
 
 #include <vector>

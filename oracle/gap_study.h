@@ -1,4 +1,4 @@
-// Optimality gaps of allocators against the best valid upper bound (SPEC 7.2), per scenario,
+// Optimality gaps of allocators against the best valid upper bound (docs/model.md#upper-bounds), per scenario,
 // per set (family, tasks, robots) and per family, and the tables and files of `dta gap`.
 //
 // The gap of an allocator on a scenario is (bound - achieved) / bound, achieved the profit of

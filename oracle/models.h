@@ -1,14 +1,14 @@
-// Solver models of a scenario (SPEC 7): the star-weight knapsack model of the study, the
+// Solver models of a scenario (docs/model.md#models-oracles-and-bounds): the star-weight knapsack model of the study, the
 // nearest-predecessor bound model, and the assignment model of one moment.
 //
-// Star model (SPEC 7.1): robots are knapsacks of capacity E, tasks items, w_ij =
+// Star model (docs/model.md#knapsack-view): robots are knapsacks of capacity E, tasks items, w_ij =
 // distance(initial position of robot j, task i), a task only to a robot suitable for it
 // (S > 0). The weights depend on the robot, so in general it is a max-profit generalised
 // assignment problem (solvers/gap.h); when they do not (every robot starts at one point) it is
 // exactly the 0-1 multiple knapsack with assignment restrictions, and the solver treats it as
 // one (solve_gap hands it to solve_mkp).
 //
-// Bound model (SPEC 7.2): task i costs robot j at least
+// Bound model (docs/model.md#upper-bounds): task i costs robot j at least
 //   b_ij = min(distance(start of j, i), min over other tasks k of distance(k, i)),
 // since every route enters a task it visits from the start or from another task. The MKP
 // needs one weight per item, so the model charges b_i = min over suitable robots j of b_ij
@@ -80,14 +80,14 @@ std::int64_t round_capacity(double capacity, double resolution, Rounding roundin
 // suitable[j * tasks + i]: robot j may complete task i (S > 0)
 std::vector<char> suitability_table(const Scenario& scenario, const UtilityFunction& utility);
 
-// the star model of SPEC 7.1, rounded for plans (items = tasks, knapsacks = robots)
+// the star model of docs/model.md#knapsack-view, rounded for plans (items = tasks, knapsacks = robots)
 solvers::GapInstance star_model(const Scenario& scenario, const UtilityFunction& utility, const ModelOptions& options,
                                 Rounding rounding = Rounding::Plan);
 
 // the nearest-predecessor weights b_ij in distance units, row-major tasks x robots
 std::vector<double> bound_weights(const Scenario& scenario);
 
-// the bound model of SPEC 7.2 as an MKP (b_i = min over suitable robots), rounded for bounds
+// the bound model of docs/model.md#upper-bounds as an MKP (b_i = min over suitable robots), rounded for bounds
 solvers::MkpInstance bound_model_mkp(const Scenario& scenario, const UtilityFunction& utility,
                                      const ModelOptions& options);
 // the same with robot-dependent weights b_ij (a tighter bound)
@@ -98,7 +98,7 @@ solvers::GapInstance bound_model_gap(const Scenario& scenario, const UtilityFunc
 std::int64_t plan_value(const Scenario& scenario, ProfitKind kind, const std::vector<TaskId>& tasks);
 
 // ---------------------------------------------------------------------------------------------
-// the assignment model at one moment (SPEC 7.4)
+// the assignment model at one moment (docs/model.md#assignment-model)
 
 enum class AssignmentCost {
   Distance,        // minimise the distance robots travel to their tasks
@@ -127,7 +127,7 @@ struct AssignmentModel {
 };
 
 // robots x active tasks; a pair is forbidden where the robot is unsuitable, the task is beyond
-// D_max or beyond the robot's energy (the eligibility of SPEC 3)
+// D_max or beyond the robot's energy (the eligibility of docs/model.md#utility-function)
 AssignmentModel assignment_model(const Scenario& scenario, const UtilityFunction& utility,
                                  const AssignmentSnapshot& snapshot, AssignmentCost cost);
 

@@ -15,7 +15,7 @@ namespace {
 
 std::size_t sz(int v) { return static_cast<std::size_t>(v); }
 
-// the cycle a step at time t runs in (SPEC 4: the first k >= t)
+// the cycle a step at time t runs in (docs/model.md#scenario-files: the first k >= t)
 std::int64_t step_cycle(double time) { return static_cast<std::int64_t>(std::ceil(time)); }
 
 // whole cycles to cover distance d at speed v, at least one (one completion per cycle); a hair

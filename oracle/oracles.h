@@ -1,4 +1,4 @@
-// The oracles of SPEC 7.3: plans for the KS robot, made from the whole scenario in advance.
+// The oracles of docs/model.md#oracles: plans for the KS robot, made from the whole scenario in advance.
 //
 // - firstfit: the study's greedy rounds over star weights (oracle/firstfit.h).
 // - exact: the star model (oracle/models.h) solved to optimality by solvers::solve_gap (the
@@ -10,7 +10,7 @@
 //   found (never worse than firstfit's) and upper_bound the solver's bound of the open nodes.
 // - route: the true offline optimum of small instances (solvers/route_dp.h): robot j enters
 //   at cycle e_j = ceil(enter time) at its entry point and moves v per cycle; with the cycle
-//   order of SPEC 6.1 a task appearing at cycle a can be completed at cycle a + 1 at the
+//   order of docs/model.md#one-cycle a task appearing at cycle a can be completed at cycle a + 1 at the
 //   earliest, a first task at distance d at e_j + max(1, ceil(d / v)), a task at distance d
 //   after the previous one's completion at c at c + max(1, ceil(d / v)); every completion at
 //   cycle <= max_cycles - 1 and before the robot fails; the distance travelled at most its
@@ -27,7 +27,7 @@
 //   dta::OracleResult r = dta::make_oracle_plan(dta::OracleKind::Exact, scenario, utility, o);
 //   // r.plan for run_with_plan; r.objective; r.status == Optimal proves it
 //
-// References: SPEC 7; solvers/gap.h, solvers/mkp.h, solvers/route_dp.h.
+// References: docs/model.md#models-oracles-and-bounds; solvers/gap.h, solvers/mkp.h, solvers/route_dp.h.
 #pragma once
 
 #include <cstdint>
@@ -43,7 +43,7 @@
 
 namespace dta {
 
-// the oracle that plans for KS (SPEC 7.3); names in sim/names.cc (oracle_kinds)
+// the oracle that plans for KS (docs/model.md#oracles); names in sim/names.cc (oracle_kinds)
 enum class OracleKind {
   FirstFit,  // firstfit: the study's greedy rounds over star weights
   Exact,     // exact: the star model solved to optimality

@@ -42,7 +42,7 @@ solvers::MkpInstance reducible_mkp(solvers::InstanceClass c, int n, int m, bool 
   return mkp;
 }
 
-// SPEC 7.1's reduction: the exact oracle on the scenario of an MKP returns the MKP optimum
+// the reduction of docs/model.md#knapsack-view: the exact oracle on the scenario of an MKP returns the MKP optimum
 TEST(Reduction, ExactOracleSolvesTheMkpOfItsScenario) {
   const solvers::InstanceClass classes[] = {solvers::InstanceClass::Uncorrelated, solvers::InstanceClass::WeaklyCorrelated,
                                             solvers::InstanceClass::StronglyCorrelated,

@@ -1,4 +1,4 @@
-// A plan: the tasks each robot is given in advance by an oracle (SPEC 6.4 KS, 7.3). Every
+// A plan: the tasks each robot is given in advance by an oracle (docs/model.md#knapsack-robot-ks, #oracles). Every
 // oracle (the study's firstfit, the exact and route-aware ones) produces this one type, and
 // the KS robot of the simulator runs any of them.
 #pragma once

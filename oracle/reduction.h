@@ -1,4 +1,4 @@
-// The reduction of SPEC 7.1 made concrete: a 0-1 multiple knapsack instance becomes a scenario
+// The reduction of docs/model.md#knapsack-view made concrete: a 0-1 multiple knapsack instance becomes a scenario
 // whose star model is that instance, so solving the scenario with the `exact` oracle solves
 // the MKP (the allocation problem is at least as hard as the MKP).
 //

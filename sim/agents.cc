@@ -1,4 +1,4 @@
-// The robot-side decision logic of the study's four allocators (SPEC 6.3, 6.4) and uf-intent;
+// The robot-side decision logic of the study's four allocators (docs/model.md#utility-robot-uf to #knapsack-robot-ks) and uf-intent;
 // greedy's and hungarian's robots are in sim/planner.cc.
 #include <algorithm>
 #include <cmath>
@@ -185,7 +185,7 @@ class BroadcastAgent : public RobotAgent {
   std::optional<TaskId> target_;
 };
 
-// UF (SPEC 6.3): every cycle, the known task of highest utility, U > 0, ties to the lower id;
+// UF (docs/model.md#utility-robot-uf): every cycle, the known task of highest utility, U > 0, ties to the lower id;
 // pre-emption allowed
 class UtilityAgent final : public BroadcastAgent {
  public:
@@ -216,7 +216,7 @@ class UtilityAgent final : public BroadcastAgent {
   }
 };
 
-// uf-intent (issue 10): the utility robot plus one short message against the follow-the-leader
+// uf-intent (docs/model.md#allocators-beyond-the-study): the utility robot plus one short message against the follow-the-leader
 // effect (several robots chasing one task). When it takes a new target it broadcasts
 // "pursuing T" (an intent, to every other robot present) with the cycle it expects to reach T,
 // cycle + d / speed. A robot does not pursue a task claimed by another robot that would reach
@@ -299,7 +299,7 @@ class UtilityIntentAgent final : public BroadcastAgent {
   std::vector<Claim> claims_;  // one per robot, the latest it announced
 };
 
-// RS (SPEC 6.4): with no target, a uniformly random known task it suits; kept until done
+// RS (docs/model.md#random-selection-rs): with no target, a uniformly random known task it suits; kept until done
 class RandomAgent final : public BroadcastAgent {
  public:
   explicit RandomAgent(const AgentConfig& c) : BroadcastAgent(c), rng_(c.seed) {}
@@ -324,7 +324,7 @@ class RandomAgent final : public BroadcastAgent {
   Rng rng_;
 };
 
-// KS (SPEC 6.4): with no target, the first task of its plan (in the order tasks appeared) that
+// KS (docs/model.md#knapsack-robot-ks): with no target, the first task of its plan (in the order tasks appeared) that
 // it knows has appeared and is still active; never a task off the plan; no pre-emption
 class KnapsackAgent final : public BroadcastAgent {
  public:
@@ -352,7 +352,7 @@ class KnapsackAgent final : public BroadcastAgent {
 };
 
 // ---------------------------------------------------------------------------------------------
-// CNP (SPEC 6.4): bids its utility into open auctions while idle, takes a task only when the
+// CNP (docs/model.md#contract-net-protocol-cnp): bids its utility into open auctions while idle, takes a task only when the
 // contractor begins it, and holds it until done
 class ContractNetAgent final : public RobotAgent {
  public:

@@ -9,13 +9,13 @@
 
 namespace dta {
 
-// the allocators of the study (SPEC 6.3, 6.4)
+// the allocators of the study (docs/model.md#simulation)
 enum class AllocatorKind {
   Utility,      // uf, UtilityMobileRobot: the utility function, re-decided every cycle
   Random,       // rs, RandomMobileRobot: a random suitable known task, kept until done
   ContractNet,  // cnp, CNPMobileRobot: auctions run by a central contractor
   Knapsack,     // ks, KnapSackMobileRobot: a plan made in advance by an oracle
-  // baselines from the literature (issue 10; sim/planner.h)
+  // baselines from the literature (docs/model.md#allocators-beyond-the-study)
   Greedy,       // greedy: central sequential greedy by utility, re-planned on every event
   Hungarian,    // hungarian: central optimal instantaneous assignment, re-planned on every event
   UtilityIntent,  // uf-intent: UF plus a "pursuing T" broadcast and an inertia margin (agents.cc)

@@ -6,7 +6,7 @@
 //   dta::BenchOutputs out = dta::make_outputs(meta, rows, dta::Shard{});
 //   dta::write_outputs("results/", out);
 //
-// Aggregates (SPEC 8): per set (family x tasks x robots), per family and overall, each per
+// Aggregates (docs/model.md#metrics): per set (family x tasks x robots), per family and overall, each per
 // variant, with mean, sample sd, count, the runs where the metric was undefined, and a 95%
 // Student t interval.
 #pragma once
@@ -37,7 +37,7 @@ struct MetricColumn {
   std::string name;      // CSV column and JSON key, e.g. "reactivity"
   std::string label;     // heading in the family tables; empty: only in runs.csv and aggregates.json
   int decimals = 2;      // digits after the point in tables
-  bool per_task = false; // undefined in runs without a completed task (SPEC 8)
+  bool per_task = false; // undefined in runs without a completed task (docs/model.md#metrics)
 };
 
 struct BenchFamily {

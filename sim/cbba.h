@@ -1,4 +1,4 @@
-// The consensus-based bundle algorithm (`cbba`, issue 10): decentralised task allocation by
+// The consensus-based bundle algorithm (`cbba`, docs/model.md#allocators-beyond-the-study): decentralised task allocation by
 // greedy bundles and consensus on winning bids.
 //
 // Each robot i keeps, for every task j it knows, the winner z_ij it believes in and the winning
@@ -19,7 +19,7 @@
 // Score: a time-discounted reward along the bundle's path. Appending task j after the bundle's
 // last task (reached at cycle tau_b, the route so far of length l_b) scores
 //   c_ij = R_ij * lambda^(tau_b + d(last, j) / v_i)        (0 if l_b + d(last, j) > energy)
-// with R_ij = w_p P + w_s S + w_r R (SPEC 3's utility without its proximity term; 0 if the robot
+// with R_ij = w_p P + w_s S + w_r R (the utility of docs/model.md#utility-function without its proximity term; 0 if the robot
 // does not suit the task) and lambda = CbbaParams::discount per cycle; tau is absolute (cycles),
 // so bids made at different times compare. Appending (no insertion) makes the marginal gains
 // diminish: a longer bundle ends later at a point from which j is no nearer than the triangle

@@ -1,5 +1,5 @@
 // The central parties of the allocators, apart from the robots: the task broadcaster (UF, RS,
-// KS) and the CNP contractor (SPEC 6.4, 6.5). They see scenario steps (a task appears, a robot
+// KS) and the CNP contractor (docs/model.md#contract-net-protocol-cnp, #messages). They see scenario steps (a task appears, a robot
 // enters) and the messages addressed to them, and send through an Outbox.
 #pragma once
 
@@ -21,7 +21,7 @@ class Coordinator {
   virtual void robot_fails(RobotId, int, Outbox&) {}
   // a message addressed to it
   virtual void receive(const Message& message, int cycle, Outbox& out) = 0;
-  // step 2 of SPEC 6.1. Returns true when it sent messages whose answers it needs within this
+  // step 2 of docs/model.md#one-cycle. Returns true when it sent messages whose answers it needs within this
   // cycle: the caller delivers them and calls act again, until it returns false.
   virtual bool act(int cycle, Outbox& out) = 0;
   // the next cycle > cycle at which act may send messages unprompted; nullopt if none

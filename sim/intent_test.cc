@@ -1,5 +1,5 @@
 // uf-intent: hand-worked runs (two robots, three tasks; the inertia margin), derived from the
-// geometry and SPEC 6.1's order (a robot d away with speed 1 moving from cycle s completes in
+// geometry and the order of docs/model.md#one-cycle (a robot d away with speed 1 moving from cycle s completes in
 // cycle s + d), and properties on generated scenarios.
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // Messages between robots and the central parties (broadcaster, CNP contractor, oracle, user,
 // planner),
-// the unit SPEC 6.5 counts: every delivery to one recipient counts 1.
+// the unit docs/model.md#messages counts: every delivery to one recipient counts 1.
 #pragma once
 
 #include <array>

@@ -22,10 +22,10 @@ std::string trim(std::string_view s) {
 
 const std::vector<NamedValue<AllocatorKind>>& allocator_kinds() {
   static const std::vector<NamedValue<AllocatorKind>> table = {
-      {AllocatorKind::Utility, {"uf", "UtilityMobileRobot"}, "utility function, re-decided every cycle (SPEC 6.3)"},
-      {AllocatorKind::Random, {"rs", "RandomMobileRobot"}, "random suitable known task, kept until done (SPEC 6.4)"},
+      {AllocatorKind::Utility, {"uf", "UtilityMobileRobot"}, "utility function, re-decided every cycle (docs/model.md#utility-robot-uf)"},
+      {AllocatorKind::Random, {"rs", "RandomMobileRobot"}, "random suitable known task, kept until done (docs/model.md#random-selection-rs)"},
       {AllocatorKind::ContractNet, {"cnp", "CNPMobileRobot"}, "contract net protocol with a central contractor"},
-      {AllocatorKind::Knapsack, {"ks", "KnapSackMobileRobot"}, "plan made in advance by an oracle (SPEC 7.3)"},
+      {AllocatorKind::Knapsack, {"ks", "KnapSackMobileRobot"}, "plan made in advance by an oracle (docs/model.md#oracles)"},
       {AllocatorKind::UtilityIntent, {"uf-intent"}, "utility function plus a 'pursuing T' broadcast and an inertia margin"},
       {AllocatorKind::Greedy, {"greedy"}, "central sequential greedy by utility on every event (sim/planner.h)"},
       {AllocatorKind::Ssi, {"ssi"}, "sequential single-item auctions, cheapest-insertion bundles (sim/ssi.h)"},
@@ -59,7 +59,7 @@ std::string_view to_string(AllocatorKind kind) { return name_of(allocator_kinds(
 
 const std::vector<NamedValue<OracleKind>>& oracle_kinds() {
   static const std::vector<NamedValue<OracleKind>> table = {
-      {OracleKind::FirstFit, {"firstfit"}, "the study's greedy rounds over star weights (SPEC 7.3)"},
+      {OracleKind::FirstFit, {"firstfit"}, "the study's greedy rounds over star weights (docs/model.md#oracles)"},
       {OracleKind::Exact, {"exact"}, "the star model solved to optimality (oracle/oracles.h)"},
       {OracleKind::Route, {"route"}, "the offline optimum over routes, small scenarios only (oracle/oracles.h)"},
   };

@@ -1,27 +1,27 @@
-// The central planners of the literature's baselines (issue 10): `greedy` and `hungarian`.
+// The central planners of the literature's baselines (docs/model.md#allocators-beyond-the-study): `greedy` and `hungarian`.
 //
 // One central planner knows every active task and every working robot's position, energy and
 // capabilities (a fleet-tracking assumption: position reports are not counted as messages).
 // On every event - a task appears (or is relayed / generated), a robot reports a completion,
-// a robot enters or fails - it re-plans at the next coordinator step (SPEC 6.1 step 2, the
+// a robot enters or fails - it re-plans at the next coordinator step (docs/model.md#one-cycle step 2, the
 // same cycle for scenario steps, the next cycle for a completion made during the robots' turn)
 // and tells each robot whose assignment changed. Robots follow their assignment and nothing
 // else; an assignment replaces the previous one (pre-emption is allowed).
 //
-//   greedy:    repeatedly the (robot, task) pair of highest utility U(a,t) (SPEC 3; ties to the
+//   greedy:    repeatedly the (robot, task) pair of highest utility U(a,t) (docs/model.md#utility-function; ties to the
 //              lower robot id, then the lower task id) among robots and tasks still free, until
 //              no eligible pair (U > 0, suitable, within D_max and the robot's energy) is left.
 //              Reference: the sequential greedy assignment of B. P. Gerkey and M. J. Mataric,
 //              "A formal analysis and taxonomy of task allocation in multi-robot systems",
 //              IJRR 23(9), 2004 (the "Greedy" ST-SR-IA algorithm).
-//   hungarian: the linear assignment of SPEC 7.4 solved exactly (solvers/assignment.h) over
+//   hungarian: the linear assignment of docs/model.md#assignment-model solved exactly (solvers/assignment.h) over
 //              robots x active tasks, eligible pairs only. Cost (SimOptions::hungarian_cost):
 //              NegatedUtility ("utility", default) maximises the summed U(a,t) and lets a robot stay idle;
 //              Distance ("distance") assigns as many pairs as possible, then the least summed distance.
 //              Reference: H. W. Kuhn, "The Hungarian method for the assignment problem",
 //              Naval Research Logistics Quarterly 2, 1955.
 //
-// Messages (SPEC 6.5, each delivery to one recipient counts 1):
+// Messages (docs/model.md#messages, each delivery to one recipient counts 1):
 //   assign            planner -> the robot whose task changed (carries the task)
 //   unassign          planner -> a robot that had a task and now has none
 //   task_completed    robot -> planner, when it completes its task
@@ -58,7 +58,7 @@ std::optional<double> pair_utility(const UtilityFunction& f, const PlanRobot& ro
 // sequential greedy: result[i] is the index into tasks given to robots[i], or -1
 std::vector<int> plan_greedy(const std::vector<PlanRobot>& robots, const std::vector<TaskInfo>& tasks,
                              const UtilityFunction& f);
-// the optimal linear assignment (SPEC 7.4) under the cost; result as plan_greedy's
+// the optimal linear assignment (docs/model.md#assignment-model) under the cost; result as plan_greedy's
 std::vector<int> plan_optimal(const std::vector<PlanRobot>& robots, const std::vector<TaskInfo>& tasks,
                               const UtilityFunction& f, AssignmentCost cost);
 // the instantaneous objective: the summed U(a,t) of the assigned pairs

@@ -1,6 +1,6 @@
 // The central planners (greedy, hungarian): hand-worked runs of two robots and three tasks
-// (assignments, completion cycles and message counts derived from the geometry and SPEC 6.1's
-// order), the plans against brute force, and hungarian never below greedy.
+// (assignments, completion cycles and message counts derived from the geometry and the cycle order of
+// docs/model.md#one-cycle), the plans against brute force, and hungarian never below greedy.
 #include <gtest/gtest.h>
 
 #include <functional>

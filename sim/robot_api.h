@@ -7,7 +7,7 @@
 //   dta::UtilityModel model(params, data);             // shared, immutable
 //   auto agent = dta::make_agent(dta::AllocatorKind::Utility, {RobotId{0}, caps, &model});
 //   agent->receive(announce, outbox);                   // a task announcement arrives
-//   agent->decide(self, outbox);                        // step (b) of SPEC 6.1
+//   agent->decide(self, outbox);                        // step (b) of docs/model.md#one-cycle
 //   std::optional<dta::TaskId> t = agent->target();     // the task it pursues
 #pragma once
 
@@ -84,7 +84,7 @@ class RobotAgent {
 
   // a message delivered to this robot; replies (CNP accept / reject, relays) go to out at once
   virtual void receive(const Message& message, Outbox& out) = 0;
-  // step (a) of SPEC 6.1: it stands at its target, the task is there and it suits: it
+  // step (a) of docs/model.md#one-cycle: it stands at its target, the task is there and it suits: it
   // completes it, tells whom its protocol tells, and has no target any more
   virtual void complete(const RobotSelf& self, Outbox& out) = 0;
   // it stands at its target and finds the task gone: it forgets it

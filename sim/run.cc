@@ -7,7 +7,7 @@
 
 namespace dta {
 
-// the records of the run and the metrics of SPEC 8
+// the records of the run and the metrics of docs/model.md#metrics
 RunResult Simulation::result() const {
   RunResult out;
   out.tasks = task_records_;

@@ -1,5 +1,5 @@
-// One simulation run (SPEC 6) of a scenario with one of the study's allocators, and its
-// metrics (SPEC 8). A run is a pure function of (scenario, capability data, allocator,
+// One simulation run (docs/model.md#simulation) of a scenario with one of the study's allocators, and its
+// metrics (docs/model.md#metrics). A run is a pure function of (scenario, capability data, allocator,
 // options, seed): no globals, safe to call concurrently on shared const inputs, and
 // bit-identical on every call.
 //
@@ -27,12 +27,12 @@
 
 namespace dta {
 
-// the oracle that plans for KS (SPEC 7.3): OracleKind is defined in oracle/oracles.h
+// the oracle that plans for KS (docs/model.md#oracles): OracleKind is defined in oracle/oracles.h
 const std::vector<NamedValue<OracleKind>>& oracle_kinds();
 OracleKind parse_oracle(std::string_view name);
 std::string_view to_string(OracleKind kind);
 
-// hungarian: what the optimal instantaneous assignment optimises (SPEC 7.4); AssignmentCost
+// hungarian: what the optimal instantaneous assignment optimises (docs/model.md#assignment-model); AssignmentCost
 // is defined in oracle/models.h
 const std::vector<NamedValue<AssignmentCost>>& assignment_costs();
 AssignmentCost parse_assignment_cost(std::string_view name);
@@ -43,7 +43,7 @@ struct SimOptions {
   double default_speed = 1.0;          // distance per cycle of a robot whose scenario gives none, > 0
   double endurance = 1500.0;           // E: the distance a robot may travel in all, > 0
   int max_cycles = 10000;              // cycles 0 .. max_cycles - 1 are simulated, >= 1
-  bool early_stop = true;              // skip cycles that provably change nothing (SPEC 6.2)
+  bool early_stop = true;              // skip cycles that provably change nothing (docs/model.md#ending-a-run)
   int cnp_auction_period = 10;         // CNP: cycles an auction stays open, >= 1
   int cnp_completion_timeout = 0;      // CNP: cycles after an award before the contractor re-auctions
                                        //   an uncompleted task; 0 = off (the study)
@@ -89,15 +89,15 @@ struct RobotRecord {
   bool failed = false;
 };
 
-// SPEC 8; per-task metrics are nullopt when no task was completed
+// docs/model.md#metrics; per-task metrics are nullopt when no task was completed
 struct Metrics {
   std::optional<double> reactivity;               // mean of start - appear_time (cycles)
   std::optional<double> distance_per_task;        // mean of TaskRecord::distance
   std::optional<double> fleet_distance_per_task;  // total distance of all robots / completed
   std::optional<double> utility_achieved;         // mean of (1/p) / max(distance, 1)
   double pct_complete = 0.0;                      // 100 * completed / tasks (100 with no tasks)
-  double fairness = 0.0;                          // SPEC 8's Decision, in [0, 1] (1 with no tasks)
-  std::int64_t messages = 0;                      // deliveries (SPEC 6.5), dropped ones included
+  double fairness = 0.0;                          // the decision of docs/model.md#fairness, in [0, 1] (1 with no tasks)
+  std::int64_t messages = 0;                      // deliveries (docs/model.md#messages), dropped ones included
   std::array<std::int64_t, kMessageTypeCount> messages_by_type{};  // indexed by MessageType
   std::int64_t messages_dropped = 0;              // deliveries lost to the loss model
   std::int64_t messages_out_of_range = 0;         // sends to a recipient out of range: neither
@@ -138,7 +138,7 @@ struct TraceEvent {
   Vec2 position;
 };
 
-// one delivery of a message (SPEC 6.5 counts each one), for replay views
+// one delivery of a message (docs/model.md#messages counts each one), for replay views
 struct MessageEvent {
   int cycle = 0;
   MessageType type = MessageType::TaskAnnounce;

@@ -1,5 +1,5 @@
 // Hand-worked runs of the four allocators: completion cycles, distances, energy and message
-// counts derived from the geometry and SPEC 6.1's order. A robot that is d away from its
+// counts derived from the geometry and the order of docs/model.md#one-cycle. A robot that is d away from its
 // target with speed 1 moves in cycles s .. s + ceil(d) - 1 (the last move may be short), stands
 // on the task after cycle s + ceil(d) - 1 and completes it at the start of its turn in cycle
 // s + ceil(d). So a robot present when a task appears at cycle a, 30 away, completes it in
@@ -304,7 +304,7 @@ TEST(SimCNP, FailedWinnerAndCompletionTimeout) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// the five events (SPEC 6.6)
+// the five events (docs/model.md#events)
 
 Scenario two_robots_and(const std::function<void(ScenarioBuilder&)>& add) {
   ScenarioBuilder b;

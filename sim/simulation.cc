@@ -213,7 +213,7 @@ void Simulation::Network::deliver_one(const Message& m, Party party, RobotId rob
 }
 
 // ---------------------------------------------------------------------------------------------
-// scenario steps (SPEC 4, 6.6)
+// scenario steps (docs/model.md#scenario-files, #events)
 
 void Simulation::activate(TaskId task, int cycle) {
   task_active_[idx(task)] = 1;
@@ -279,7 +279,7 @@ void Simulation::run_event(const Event& event, int cycle) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// one cycle (SPEC 6.1)
+// one cycle (docs/model.md#one-cycle)
 
 // records a change of the robot's target: the start of a task is the cycle it last became target
 void Simulation::sync_target(RobotId robot, int cycle) {

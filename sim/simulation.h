@@ -1,4 +1,4 @@
-// The time-stepped world of SPEC 6.1: an immutable scenario and one mutable run state (robots,
+// The time-stepped world of docs/model.md#one-cycle: an immutable scenario and one mutable run state (robots,
 // tasks, the network, the coordinator and one agent per robot). run() in sim/run.h is the usual
 // way in; this class also lets a caller stop at one robot's decision (`dta utility`).
 #pragma once

@@ -1,4 +1,4 @@
-// Sequential single-item auctions (`ssi`) for time-extended allocation (issue 10).
+// Sequential single-item auctions (`ssi`) for time-extended allocation (docs/model.md#allocators-beyond-the-study).
 //
 // A central auctioneer auctions every task once it knows of it, one auction at a time in the
 // order it learnt of them (task id order within a cycle): it calls for proposals to every robot

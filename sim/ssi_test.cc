@@ -1,6 +1,6 @@
 // ssi: the cheapest insertion, a hand-worked run of two robots and three tasks (bids,
 // awards, bundle order, completion cycles and message counts derived from the geometry and
-// SPEC 6.1's order), and properties on generated scenarios.
+// the order of docs/model.md#one-cycle), and properties on generated scenarios.
 #include <gtest/gtest.h>
 
 #include "sim/sim_test_util.h"

@@ -1,4 +1,4 @@
-// Summary statistics of SPEC 8: mean, sample standard deviation, count and a 95% confidence
+// Summary statistics of docs/model.md#metrics: mean, sample standard deviation, count and a 95% confidence
 // interval from Student's t, for metrics averaged over runs.
 //
 //   dta::Summary s = dta::summarize(values, /*undefined=*/2);

@@ -1,4 +1,4 @@
-// The verification scenarios of SPEC 10: each file states in its comment header what must
+// The verification scenarios of docs/model.md#verification-scenarios: each file states in its comment header what must
 // happen, one line per robot:
 //   # expect: UAV<0> completes T<0>, T<1>     (exactly these, in this order of completion)
 //   # expect: UAV<1> completes nothing
@@ -33,7 +33,7 @@ struct VerificationResult {
 VerificationResult check_verification(const Scenario& scenario, const std::vector<Expectation>& expectations,
                                       const CapabilityData& data, const SimOptions& options);
 
-// the eight scenarios of SPEC 10, in the order the spec lists them (file stems)
+// the eight scenarios of docs/model.md#verification-scenarios, in the order it lists them (file stems)
 const std::vector<std::string>& verification_names();
 
 }  // namespace dta

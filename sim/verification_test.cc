@@ -1,4 +1,4 @@
-// The verification scenarios of SPEC 10 (data/verification), as `dta verify` checks them.
+// The verification scenarios of docs/model.md#verification-scenarios (data/verification), as `dta verify` checks them.
 #include "sim/verification.h"
 
 #include <gtest/gtest.h>

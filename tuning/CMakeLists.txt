@@ -1,4 +1,4 @@
-# tuning: searches over the simulator's utility parameters with NLopt (issue 7).
+# tuning: searches over the simulator's utility parameters with NLopt.
 add_library(dta_tuning
   params.cc
   search.cc

@@ -106,7 +106,7 @@ std::vector<double> stick_breaking(const std::vector<double>& z, double mass, do
 // Its inverse: pieces (>= floor, summing to mass) -> z in [0, 1]^(k-1).
 std::vector<double> stick_breaking_inverse(const std::vector<double>& pieces, double mass, double floor);
 
-// The study's five weight sets (SPEC 9): all 0.25, then each weight in turn 0.50 with the
+// The study's five weight sets (docs/model.md#scenario-generation): all 0.25, then each weight in turn 0.50 with the
 // others 0.17 / 0.17 / 0.16 (in the order w_d, w_p, w_s, w_r); the first 0.50 one is the default.
 struct NamedWeights {
   std::string name;

@@ -32,7 +32,7 @@ const std::vector<NamedValue<TuneMetric>>& tune_metrics() {
   static const std::vector<NamedValue<TuneMetric>> table = {
       {TuneMetric::PctComplete, {"pct_complete"}, "% tasks complete (maximised)"},
       {TuneMetric::UtilityAchieved, {"utility_achieved"}, "mean (1/p)/max(dist,1) over completed tasks; 0 if none (maximised)"},
-      {TuneMetric::Fairness, {"fairness"}, "SPEC 8 fairness in [0,1] (maximised)"},
+      {TuneMetric::Fairness, {"fairness"}, "fairness in [0,1], docs/model.md#fairness (maximised)"},
       {TuneMetric::DistancePerTask, {"distance_per_task"}, "distance per completed task (minimised; undefined if none)"},
       {TuneMetric::Communications, {"communications"}, "total message deliveries (minimised)"},
       {TuneMetric::Reactivity, {"reactivity"}, "mean cycles from appearance to start (minimised; undefined if none)"},

@@ -1,4 +1,4 @@
-// A tuning run (issue 7): search the utility parameters on a fixed training pool of scenarios
+// A tuning run: search the utility parameters on a fixed training pool of scenarios
 // (common random numbers, so the objective is deterministic), re-score the best few
 // candidates on a validation pool, pick one, and score it once on a test pool against the
 // default setting with paired statistics. Every evaluation is appended to a CSV log as it
@@ -33,7 +33,7 @@
 
 namespace dta {
 
-// the metrics of SPEC 8 a tuning run can optimise
+// the metrics of docs/model.md#metrics a tuning run can optimise
 enum class TuneMetric : std::uint8_t {
   PctComplete,      // pct_complete: % tasks complete, maximised
   UtilityAchieved,  // utility_achieved: mean (1/p)/max(dist,1), maximised; 0 with no task completed

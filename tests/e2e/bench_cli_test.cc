@@ -172,7 +172,7 @@ TEST(BenchCli, ProximitySuiteNotesIdenticalSettings) {
   ASSERT_EQ(0, r.exit_code) << r.err;
   const std::string md = read_file(out + "/tables.md");
   EXPECT_NE(md.find("## Notes"), std::string::npos);
-  EXPECT_NE(md.find("SPEC 3"), std::string::npos);
+  EXPECT_NE(md.find("docs/model.md#utility-function"), std::string::npos);
   EXPECT_NE(md.find("| UF sigmoid m=166.67 s=150 |"), std::string::npos);
 }
 

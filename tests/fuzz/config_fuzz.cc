@@ -1,4 +1,4 @@
-// Configuration parser (SPEC 5): no crash, leak or hang; parse -> write -> parse is the identity.
+// Configuration parser (docs/model.md#configuration-files): no crash, leak or hang; parse -> write -> parse is the identity.
 #include <cstdint>
 
 #include "model/config.h"

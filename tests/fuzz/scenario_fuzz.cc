@@ -1,4 +1,4 @@
-// Scenario parser (SPEC 4): no crash, leak or hang; parse -> write -> parse is the identity.
+// Scenario parser (docs/model.md#scenario-files): no crash, leak or hang; parse -> write -> parse is the identity.
 #include <cstdint>
 
 #include "model/error.h"

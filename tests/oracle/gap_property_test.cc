@@ -1,4 +1,4 @@
-// The bound chain of SPEC 7.2 on thousands of generated scenarios, against the simulator:
+// The bound chain of docs/model.md#upper-bounds on thousands of generated scenarios, against the simulator:
 //   LP bound >= bound-model MKP optimum >= route optimum (when computed) >= what any allocator
 //   completed (UF, RS, CNP, KS with each oracle), and the exact star plan >= firstfit on the
 //   star model. A failure here means a bound that does not bound the simulator: fix the model.
