@@ -28,3 +28,11 @@ set_tests_properties(bench_tune_kill_resume PROPERTIES TIMEOUT 600 LABELS thread
 add_test(NAME golden_hashes
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden_hashes.sh $<TARGET_FILE:dta> ${CMAKE_CURRENT_BINARY_DIR}/golden_hashes)
 set_tests_properties(golden_hashes PROPERTIES TIMEOUT 300 LABELS threaded)
+
+# references: every docs/model.md#section that code, data and documents cite exists, nothing
+# cites the workspace SPEC, no comment names an issue or a session (and the checker can fail)
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME doc_references
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_references.py ${PROJECT_SOURCE_DIR})
+add_test(NAME doc_references_self_test
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_references.py ${PROJECT_SOURCE_DIR} --self-test)
