@@ -107,7 +107,7 @@ void solve_mkp_file(const SolveFlags& flags) {
   print({"mkp", r.status, r.value, r.upper_bound, "assignment", r.assignment, r.nodes, r.seconds}, format);
 }
 
-// linear assignment: value and bound (the dual objective) are reals; no limits (polynomial)
+// linear assignment: value and bound (the certified dual objective) are reals; no limits
 struct LapFlags {
   std::string file;            // instance file
   bool maximize = false;       // --maximize
@@ -119,16 +119,15 @@ void solve_lap(const LapFlags& flags) {
   solvers::AssignmentInstance lap = solvers::read_assignment_file(flags.file);
   lap.maximize = flags.maximize;
   const solvers::AssignmentResult r = solvers::solve_assignment(lap);
-  const bool optimal = r.status == SolveStatus::Optimal;
-  double dual = 0.0;
-  for (double u : r.row_duals) dual += u;
-  for (double v : r.col_duals) dual += v;
+  // an assignment exists (proven optimal, or not certified); its bound holds in exact arithmetic
+  const bool assigned = r.status != SolveStatus::Infeasible;
+  const double dual = r.dual_bound;
   if (format == Format::Json) {
     nlohmann::json j;
     j["problem"] = "lap";
     j["status"] = std::string(solvers::to_string(r.status));
-    j["value"] = optimal ? nlohmann::json(r.total_cost) : nlohmann::json(nullptr);
-    j["bound"] = optimal ? nlohmann::json(dual) : nlohmann::json(nullptr);
+    j["value"] = assigned ? nlohmann::json(r.total_cost) : nlohmann::json(nullptr);
+    j["bound"] = assigned ? nlohmann::json(dual) : nlohmann::json(nullptr);
     j["assignment"] = r.row_to_col;
     j["seconds"] = r.seconds;
     std::cout << j.dump(2) << "\n";
@@ -141,7 +140,7 @@ void solve_lap(const LapFlags& flags) {
   };
   std::ostringstream out;
   out << "problem: lap\nstatus: " << std::string(solvers::to_string(r.status)) << "\n";
-  if (optimal) {
+  if (assigned) {
     out << "value: " << shortest(r.total_cost) << "\nbound: " << shortest(dual) << "\nassignment:";
     for (int c : r.row_to_col) out << ' ' << c;
     out << "\n";

@@ -100,9 +100,11 @@ std::int64_t matching_bound(const solvers::MkpInstance& mkp) {
     a.forbidden[sz(i) * sz(a.cols) + sz(cols + i)] = false;
   }
   const solvers::AssignmentResult r = solvers::solve_assignment(a);
-  if (r.status != solvers::SolveStatus::Optimal) throw Error("matching bound: the assignment solve failed");
-  // profits are integers; the sum of doubles is exact below 2^53
-  return static_cast<std::int64_t>(std::llround(r.total_cost));
+  if (r.status == solvers::SolveStatus::Infeasible) throw Error("matching bound: the assignment solve failed");
+  // profits are integers; the sum of doubles is exact below 2^53. An uncertified assignment
+  // bounds nothing: its certified dual bound, rounded down to an integer, does
+  if (r.status == solvers::SolveStatus::Optimal) return static_cast<std::int64_t>(std::llround(r.total_cost));
+  return static_cast<std::int64_t>(std::floor(r.dual_bound));
 }
 
 BoundReport compute_bounds(const Scenario& scenario, const UtilityFunction& utility, const BoundOptions& options) {

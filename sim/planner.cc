@@ -94,7 +94,8 @@ std::vector<int> plan_optimal(const std::vector<PlanRobot>& robots, const std::v
     }
   }
   const solvers::AssignmentResult r = solvers::solve_assignment(lap);
-  if (r.status != solvers::SolveStatus::Optimal) throw Error("hungarian: the assignment with idle columns is always feasible");
+  // Feasible (optimality not certified in floating point) still gives a complete assignment
+  if (r.status == solvers::SolveStatus::Infeasible) throw Error("hungarian: the assignment with idle columns is always feasible");
   for (int i = 0; i < n; ++i) {
     const int c = r.row_to_col[static_cast<std::size_t>(i)];
     pick[static_cast<std::size_t>(i)] = c < m ? c : -1;

@@ -21,6 +21,9 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // largest cost magnitude accepted: keeps every sum of potentials far from overflow
 constexpr double kMaxAbsCost = 1e100;
+// the relative distance between the certified bound and the assignment's cost below which the
+// assignment counts as proven optimal (the cost itself is a rounded sum)
+constexpr double kCertifyTolerance = 1e-9;
 
 // The core: n rows <= m columns, row-major costs (stride m), minimisation of the costs (of
 // their negatives when kNegate: a maximisation solved without copying the matrix), +inf marks
@@ -277,20 +280,125 @@ class JvSolver {
   std::vector<int> cols_;
 };
 
-// runs the core; x: row -> column, u, v: the duals of the minimised costs
+// a + b rounded towards -infinity: the nearest double, stepped down when rounding went up.
+// TwoSum gives the rounding error e exactly (s + e == a + b), which needs IEEE arithmetic with
+// no fused multiply-add contraction (the build sets -ffp-contract=off)
+double add_down(double a, double b) {
+  const double s = a + b;
+  if (!std::isfinite(s)) return s;
+  const double b_part = s - a;
+  const double e = (a - (s - b_part)) + (b - b_part);
+  return e < 0.0 ? std::nextafter(s, -kInf) : s;
+}
+
+// The certificate of a minimisation, n rows <= m columns. Whatever rounding did to the column
+// potentials v, the duals made here satisfy the dual constraints in exact arithmetic:
+//   v_j <= 0 where a column may stay free (n < m), and
+//   u_i = min over allowed j of (c_ij - v_j), each difference rounded down, so u_i + v_j <= c_ij,
+// so by weak duality their sum, rounded down too, is at most the true minimum. It is returned.
+template <class Cost>
+double certify(const Cost& cost, int n, int m, std::vector<double>& u, std::vector<double>& v) {
+  if (n < m) {
+    for (double& vj : v) vj = std::min(vj, 0.0);
+  }
+  u.assign(static_cast<std::size_t>(n), kInf);
+  const double* column_dual = v.data();
+  for (int i = 0; i < n; ++i) {
+    // rounding to nearest is monotone, so the exact minimum of c_ij - v_j is among the columns
+    // whose rounded difference is the least: one plain pass finds that least value, and only
+    // those columns get the dearer rounding down
+    double least = kInf;
+    for (int j = 0; j < m; ++j) least = std::min(least, cost(i, j) - column_dual[j]);
+    double ui = kInf;
+    for (int j = 0; j < m; ++j) {
+      const double cij = cost(i, j);
+      if (cij - column_dual[j] == least) ui = std::min(ui, add_down(cij, -column_dual[j]));
+    }
+    u[static_cast<std::size_t>(i)] = ui;
+  }
+  double total = 0.0;
+  for (double ui : u) total = add_down(total, ui);
+  for (double vj : v) total = add_down(total, vj);
+  return total;
+}
+
+// Column potentials recomputed from the assignment x alone, for when the solver's potentials
+// have lost the optimum's precision (costs many magnitudes apart: a potential near 1e100
+// cannot hold a difference of 1). v_j is the shortest distance to column j in the exchange
+// graph: a source joined to every column by length 0 (so v_j <= 0), and for each row i holding
+// column a, an arc a -> j of length c_ij - c_ia. An optimal assignment leaves no negative
+// cycle, so the distances satisfy v_j <= v_a + c_ij - c_ia: with u_i = c_ia - v_a, every dual
+// constraint. Bellman-Ford rounds over all arcs, at most `rounds`; rounding in the lengths can
+// only cost tightness, never validity, since certify() repairs the result.
+template <class Cost>
+void potentials_from_assignment(const Cost& cost, int n, int m, const std::vector<int>& x, int rounds,
+                                std::vector<double>& v) {
+  v.assign(static_cast<std::size_t>(m), 0.0);
+  for (int round = 0; round < rounds; ++round) {
+    bool changed = false;
+    for (int i = 0; i < n; ++i) {
+      const int a = x[static_cast<std::size_t>(i)];
+      const double cia = cost(i, a);
+      const double va = v[static_cast<std::size_t>(a)];
+      for (int j = 0; j < m; ++j) {
+        const double cij = cost(i, j);
+        if (cij == kInf) continue;
+        const double through = va + (cij - cia);
+        if (through < v[static_cast<std::size_t>(j)]) {
+          v[static_cast<std::size_t>(j)] = through;
+          changed = true;
+        }
+      }
+    }
+    if (!changed) return;
+  }
+}
+
+// runs the core; x: row -> column, u, v: exactly feasible duals of the minimised costs, bound:
+// their objective (a lower bound on the minimum), certified: the bound meets the assignment's
+// cost to within kCertifyTolerance of the costs' magnitude
+struct CoreResult {
+  bool feasible = false;
+  bool certified = false;
+  double bound = 0.0;
+};
+
 template <bool kNegate>
-bool solve_core(const double* c, int n, int m, const AssignmentOptions& options, std::vector<int>& x,
-                std::vector<double>& u, std::vector<double>& v) {
+CoreResult solve_core(const double* c, int n, int m, const AssignmentOptions& options, std::vector<int>& x,
+                      std::vector<double>& u, std::vector<double>& v) {
   JvSolver<kNegate> solver(c, n, m);
-  if (n > 0 && !solver.solve(options)) return false;
+  CoreResult out;
+  if (n > 0 && !solver.solve(options)) return out;
+  out.feasible = true;
   x = solver.row_to_col();
   v = solver.col_potentials();
-  u.resize(static_cast<std::size_t>(n));
+  const auto cost = [&solver](int i, int j) { return solver.cost(i, j); };
+  double value = 0.0;
+  double magnitude = 0.0;
   for (int i = 0; i < n; ++i) {
-    const int j = x[static_cast<std::size_t>(i)];
-    u[static_cast<std::size_t>(i)] = solver.cost(i, j) - v[static_cast<std::size_t>(j)];
+    const double cia = solver.cost(i, x[static_cast<std::size_t>(i)]);
+    value += cia;
+    magnitude += std::fabs(cia);
   }
-  return true;
+  const double tolerance = kCertifyTolerance * std::max(1.0, magnitude);
+  out.bound = certify(cost, n, m, u, v);
+  if (out.bound < value - tolerance) {
+    // the solver's potentials are too coarse for this matrix: derive them from the assignment
+    // (work bounded to about 2^30 arc visits; past that the better of the two bounds stands)
+    const double arcs = std::max(1.0, static_cast<double>(n) * static_cast<double>(m));
+    const int rounds = static_cast<int>(std::clamp(std::ldexp(1.0, 30) / arcs, 2.0, static_cast<double>(m) + 1.0));
+    std::vector<double> u_exchange;
+    std::vector<double> v_exchange;
+    potentials_from_assignment(cost, n, m, x, rounds, v_exchange);
+    const double exchange_bound = certify(cost, n, m, u_exchange, v_exchange);
+    if (exchange_bound > out.bound) {
+      out.bound = exchange_bound;
+      u = std::move(u_exchange);
+      v = std::move(v_exchange);
+    }
+  }
+  out.certified = out.bound >= value - tolerance;
+  return out;
 }
 
 // the working copy of the matrix. A matrix of at least one huge page (2 MB) goes on 2 MB
@@ -368,9 +476,9 @@ AssignmentResult solve_assignment(const AssignmentInstance& instance, const Assi
   std::vector<int> x;
   std::vector<double> u;
   std::vector<double> v;
-  bool feasible = false;
+  CoreResult core;
   if (n == 0 || (!transpose && instance.forbidden.empty())) {
-    feasible = instance.maximize ? solve_core<true>(instance.cost.data(), n, m, options, x, u, v)
+    core = instance.maximize ? solve_core<true>(instance.cost.data(), n, m, options, x, u, v)
                                  : solve_core<false>(instance.cost.data(), n, m, options, x, u, v);
   } else {
     const std::unique_ptr<double[], FreeDeleter> work =
@@ -384,15 +492,16 @@ AssignmentResult solve_assignment(const AssignmentInstance& instance, const Assi
         work[dst] = has_forbidden && instance.forbidden[src] ? kInf : sign * instance.cost[src];
       }
     }
-    feasible = solve_core<false>(work.get(), n, m, options, x, u, v);
+    core = solve_core<false>(work.get(), n, m, options, x, u, v);
   }
 
   result.row_to_col.assign(static_cast<std::size_t>(rows), -1);
   result.col_to_row.assign(static_cast<std::size_t>(cols), -1);
-  if (!feasible) {
+  if (!core.feasible) {
     result.status = SolveStatus::Infeasible;
   } else {
-    result.status = SolveStatus::Optimal;
+    result.status = core.certified ? SolveStatus::Optimal : SolveStatus::Feasible;
+    result.dual_bound = sign * core.bound;
     // back to the instance's orientation and sense
     std::vector<double>& side_n = transpose ? result.col_duals : result.row_duals;
     std::vector<double>& side_m = transpose ? result.row_duals : result.col_duals;

@@ -18,6 +18,15 @@
 // are <= 0. For maximisation the inequalities flip (u_i + v_j >= c_ij, entries >= 0). The
 // optimal cost equals sum_i u_i + sum_j v_j.
 //
+// Certificate: the returned duals satisfy those constraints in exact arithmetic, not only up to
+// rounding (each u_i is recomputed from the column duals with every difference rounded down),
+// and dual_bound, their sum rounded the safe way, is a bound on the true optimum whatever the
+// costs' magnitudes. Where costs lie many magnitudes apart (1 beside 1e100), the solver's own
+// potentials cannot carry the optimum's precision; the duals are then recomputed from the
+// assignment by shortest paths over its exchange graph. The status is Optimal when the bound
+// meets the assignment's cost to within 1e-9 of the sum of the assigned costs' magnitudes, and
+// Feasible (an assignment whose optimality is not certified; dual_bound still valid) otherwise.
+//
 // Usage:
 //   dta::solvers::AssignmentInstance lap;
 //   lap.rows = 2; lap.cols = 3; lap.cost = {4, 1, 3, 2, 0, 5};
@@ -45,14 +54,17 @@ struct AssignmentOptions {
 };
 
 struct AssignmentResult {
-  SolveStatus status = SolveStatus::Optimal;  // Optimal or Infeasible
-  // row -> column, -1 for a row left unassigned (only when rows > cols); valid if Optimal
+  SolveStatus status = SolveStatus::Optimal;  // Optimal, Feasible (not certified) or Infeasible
+  // row -> column, -1 for a row left unassigned (only when rows > cols); valid unless Infeasible
   std::vector<int> row_to_col;
-  // column -> row, -1 for a column left unassigned (only when cols > rows); valid if Optimal
+  // column -> row, -1 for a column left unassigned (only when cols > rows); valid unless Infeasible
   std::vector<int> col_to_row;
-  // sum of the costs of the assigned pairs (in the instance's sense); valid if Optimal
+  // sum of the costs of the assigned pairs (in the instance's sense); valid unless Infeasible
   double total_cost = 0.0;
-  // dual values: one per row and one per column (see the header comment); valid if Optimal
+  // a lower bound on the minimum (upper on the maximum) that holds in exact arithmetic: the
+  // dual objective of row_duals and col_duals; valid unless Infeasible
+  double dual_bound = 0.0;
+  // dual values: one per row and one per column (see the header comment); valid unless Infeasible
   std::vector<double> row_duals;
   std::vector<double> col_duals;
   // wall time of the solve, seconds

@@ -342,5 +342,100 @@ TEST(Assignment, DualsHoldOnAMediumDenseMatrix) {
   }
 }
 
+
+// u + v <= c in exact arithmetic (not up to rounding). TwoSum splits u + v into the nearest
+// double s and its exact error e; s + e <= c is then decided without rounding: when s and c are
+// within a factor of 2, c - s is exact (Sterbenz) and compared with e; otherwise they are far
+// enough apart that the order of s and c decides, since |e| is at most half an ulp of s.
+bool exactly_at_most(double u, double v, double c) {
+  const double s = u + v;
+  const double v_part = s - u;
+  const double e = (u - (s - v_part)) + (v - v_part);
+  if (s == c) return e <= 0.0;
+  const bool close = (s > 0) == (c > 0) && std::fabs(s) <= 2 * std::fabs(c) && std::fabs(c) <= 2 * std::fabs(s);
+  if (close) return e <= c - s;
+  return s < c;
+}
+
+// the certificate in the instance's sense: s * (u_i + v_j) <= s * c_ij on every allowed pair in
+// exact arithmetic (s = -1 for maximisation), and the sign rule of the larger side
+void expect_exact_certificate(const AssignmentInstance& a, const AssignmentResult& r) {
+  const double s = a.maximize ? -1.0 : 1.0;
+  for (int i = 0; i < a.rows; ++i) {
+    for (int j = 0; j < a.cols; ++j) {
+      if (a.is_forbidden(i, j)) continue;
+      EXPECT_TRUE(exactly_at_most(s * r.row_duals[static_cast<std::size_t>(i)], s * r.col_duals[static_cast<std::size_t>(j)],
+                                  s * a.at(i, j)))
+          << "row " << i << " col " << j << ": " << r.row_duals[static_cast<std::size_t>(i)] << " + "
+          << r.col_duals[static_cast<std::size_t>(j)] << " against " << a.at(i, j);
+    }
+  }
+  if (a.rows > a.cols) {
+    for (double u : r.row_duals) EXPECT_LE(s * u, 0.0);
+  }
+  if (a.cols > a.rows) {
+    for (double v : r.col_duals) EXPECT_LE(s * v, 0.0);
+  }
+}
+
+TEST(Assignment, BoundStaysValidWhenCostsSpanManyMagnitudes) {
+  // two cheap pairs against two expensive ones: the optimum is 1 + 1 at every magnitude, and so
+  // is the best dual (u = (1, 1), v = (0, 0)); a potential near the large cost cannot hold the
+  // difference of 1, which is what the duals of the search alone would need
+  for (const double big : {1e3, 1e16, 1e20, 1e30, 1e50, 1e84, 1e100}) {
+    const AssignmentInstance a = dense(2, 2, {big, 1, 1, big});
+    const AssignmentResult r = solve_assignment(a);
+    SCOPED_TRACE(testing::Message() << "big " << big);
+    ASSERT_EQ(SolveStatus::Optimal, r.status);
+    EXPECT_EQ((std::vector<int>{1, 0}), r.row_to_col);
+    EXPECT_DOUBLE_EQ(1 + 1, r.total_cost);
+    EXPECT_LE(r.dual_bound, 1 + 1);
+    EXPECT_DOUBLE_EQ(1 + 1, r.dual_bound);
+    expect_exact_certificate(a, r);
+    // maximised, the large pairs win: 2 * big, and the bound is an upper bound
+    AssignmentInstance b = a;
+    b.maximize = true;
+    const AssignmentResult rb = solve_assignment(b);
+    ASSERT_EQ(SolveStatus::Optimal, rb.status);
+    EXPECT_EQ((std::vector<int>{0, 1}), rb.row_to_col);
+    EXPECT_GE(rb.dual_bound, rb.total_cost);
+    expect_exact_certificate(b, rb);
+  }
+}
+
+TEST(Assignment, CertificateHoldsExactlyOnWidelyScaledRandomMatrices) {
+  // costs +-10^x with x uniform in [-5, 100]: sums lose the small terms entirely, so only a
+  // certificate that holds in exact arithmetic can be checked here; where the status is
+  // Optimal the value must also be the brute-force optimum (to the rounding of a sum of <= 6)
+  Rng rng(20261218);
+  int optimal = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    const int rows = 1 + static_cast<int>(rng.uniform_int(5));
+    const int cols = 1 + static_cast<int>(rng.uniform_int(5));
+    AssignmentInstance a = random_instance(rng, rows, cols, false, 0, trial % 3 == 0 ? 0.3 : 0.0, rng.bernoulli(0.5));
+    for (double& c : a.cost) c = (rng.bernoulli(0.3) ? -1.0 : 1.0) * std::pow(10.0, -5.0 + 105.0 * rng.uniform01());
+    const std::optional<double> best = brute_force(a);
+    const AssignmentResult r = solve_assignment(a, all_variants()[static_cast<std::size_t>(trial) % 6]);
+    SCOPED_TRACE(testing::Message() << "trial " << trial << " " << rows << "x" << cols);
+    if (!best) {
+      EXPECT_EQ(SolveStatus::Infeasible, r.status);
+      continue;
+    }
+    ASSERT_NE(SolveStatus::Infeasible, r.status);
+    expect_exact_certificate(a, r);
+    double magnitude = 0.0;
+    for (int i = 0; i < rows; ++i) {
+      const int j = r.row_to_col[static_cast<std::size_t>(i)];
+      if (j >= 0) magnitude += std::fabs(a.at(i, j));
+    }
+    if (r.status == SolveStatus::Optimal) {
+      ++optimal;
+      EXPECT_NEAR(*best, r.total_cost, 1e-9 * std::max(1.0, magnitude));
+    }
+  }
+  // the certificate is tight almost always, not merely valid
+  EXPECT_GT(optimal, 3000);
+}
+
 }  // namespace
 }  // namespace dta::solvers

@@ -45,6 +45,21 @@ TEST(SolveLapCli, InfeasibleIsReportedNotAnError) {
   EXPECT_TRUE(j.at("value").is_null());
 }
 
+TEST(SolveLapCli, BoundIsALowerBoundAtEveryMagnitude) {
+  // 1 beside 1e100: the optimum is 1 + 1, and the printed bound must not exceed it
+  for (const std::string big : {"1e16", "1e50", "1e100"}) {
+    const std::string file = temp_dir() + "/wide.lap";
+    write_file(file, "2 2\n" + big + " 1\n1 " + big + "\n");
+    const CommandResult r = run_dta({"solve", "lap", file, "--format", "json"});
+    ASSERT_EQ(0, r.exit_code) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_EQ("optimal", j.at("status")) << big;
+    EXPECT_DOUBLE_EQ(1 + 1, j.at("value").get<double>()) << big;
+    EXPECT_LE(j.at("bound").get<double>(), 1 + 1) << big;
+    EXPECT_DOUBLE_EQ(1 + 1, j.at("bound").get<double>()) << big;
+  }
+}
+
 TEST(SolveLapCli, BadFileNamesTheLine) {
   const std::string file = temp_dir() + "/bad.lap";
   write_file(file, "2 2\n1 2\n3 oops\n");
