@@ -115,16 +115,27 @@ void add_scenario_commands(CLI::App& root, const GlobalOptions& global) {
     struct CheckOptions {
       std::vector<std::string> files;
       AreaFlags flags;
+      int max_cycles = 0;  // 0: the configuration's AppMaxCycles, else 10000
     };
     auto opts = std::make_shared<CheckOptions>();
     CLI::App* check = scenario->add_subcommand(
         "check",
         "parse and validate scenario files; print one line per file (a summary, or the error as "
         "file:line:column: message); exit 0 only if all are valid");
-    check->add_option("FILE", opts->files, "scenario files")->required();
+    check->add_option("FILE", opts->files, "scenario files (- reads standard input)")->required();
     add_area_flags(check, opts->flags);
+    check->add_option("--max-cycles", opts->max_cycles,
+                      "the horizon that commands are noted against (default: the configuration's AppMaxCycles, else "
+                      "10000)")
+        ->check(CLI::Range(1, 2147483647));
     check->callback([opts, &global] {
       const Area area = default_area(opts->flags);
+      int horizon = opts->max_cycles;
+      if (horizon == 0) {
+        horizon = opts->flags.config.empty()
+                      ? StudyConfig{}.max_cycles
+                      : read_config_file(opts->flags.config, ConfigOptions{.normalize_weights = opts->flags.normalize}).max_cycles;
+      }
       const CapabilityData data = load_data(global);
       const UtilityFunction uf(UtilityParams{}, data);
       std::size_t invalid = 0;
@@ -132,6 +143,8 @@ void add_scenario_commands(CLI::App& root, const GlobalOptions& global) {
         try {
           Scenario s = read_scenario_file(file, area);
           std::cout << file << ": valid: " << summary(s, uf) << "\n";
+          // what no allocator can use: commands past the horizon, tasks sent to failed robots
+          for (const std::string& note : scenario_notes(s, horizon)) std::cerr << "dta: note: " << file << ": " << note << "\n";
         } catch (const Error& e) {
           ++invalid;
           std::cout << e.what() << "\n";
@@ -157,7 +170,7 @@ void add_scenario_commands(CLI::App& root, const GlobalOptions& global) {
         "show",
         "print a scenario file in canonical form (one command a line, shortest exact numbers; "
         "area<w,h>. first when the area is not the default)");
-    show->add_option("FILE", opts->file, "scenario file")->required();
+    show->add_option("FILE", opts->file, "scenario file (- reads standard input)")->required();
     add_area_flags(show, opts->flags);
     show->callback([opts] {
       const Area area = default_area(opts->flags);

@@ -201,6 +201,11 @@ void generate(const GenerateFlags& f) {
   g.range = f.range;
   g.allow_probability = f.allow_probability;
   g.seed = f.seed;
+  // the total weight, about n (R + 10), must stay far inside 64-bit integers
+  if (static_cast<double>(f.n) * static_cast<double>(f.range + 10) > 1e17) {
+    throw Error("--n, --range: n * (R + 10) must be at most 10^17, got n = " + std::to_string(f.n) + ", R = " +
+                std::to_string(f.range));
+  }
   // each problem: generate, then write to the file (temporary name, then rename) or standard output
   std::ostringstream text;
   if (f.problem == "kp") {
@@ -208,10 +213,19 @@ void generate(const GenerateFlags& f) {
     const solvers::KnapsackInstance kp = solvers::generate_knapsack(g);
     solvers::write_knapsack(text, kp);
   } else if (f.problem == "mkp") {
+    if (f.allow_probability < 1.0 && static_cast<long long>(f.n) * f.m > solvers::kMaxFileAllowEntries) {
+      throw Error("--n, --m: restrictions (--allow-probability below 1) on " + std::to_string(static_cast<long long>(f.n) * f.m) +
+                  " pairs exceed the " + std::to_string(solvers::kMaxFileAllowEntries) + " entries a file may list");
+    }
     const solvers::MkpInstance mkp = solvers::generate_mkp(g);
     solvers::write_mkp(text, mkp);
   } else if (f.problem == "lap") {
     if (f.costs != "int" && f.costs != "real") throw Error("--costs: expected int or real, got '" + f.costs + "'");
+    if (static_cast<long long>(f.n) * f.m > solvers::kMaxFileCells || f.n > solvers::kMaxFileSide) {
+      throw Error("--n, --m: a lap instance has at most " + std::to_string(solvers::kMaxFileSide) + " rows and " +
+                  std::to_string(solvers::kMaxFileCells) + " cells (rows x columns), got " + std::to_string(f.n) + " x " +
+                  std::to_string(f.m));
+    }
     g.real_costs = f.costs == "real";
     const solvers::AssignmentInstance lap = solvers::generate_assignment(g);
     solvers::write_assignment(text, lap);
@@ -238,9 +252,13 @@ void add_solve_commands(CLI::App& root, const GlobalOptions& /*global*/) {
   gen->add_option("--problem", flags->problem, "kp, mkp or lap")->check(CLI::IsMember({"kp", "mkp", "lap"}));
   gen->add_option("--class", flags->instance_class, solvers::instance_class_names());
   gen->add_option("--capacities", flags->capacities, solvers::capacity_kind_names() + " (mkp)");
-  gen->add_option("--n", flags->n, "items (lap: rows)")->check(CLI::Range(1, 1000000000));
-  gen->add_option("--m", flags->m, "knapsacks (1 for kp; lap: columns)")->check(CLI::Range(1, 1000000000));
-  gen->add_option("--range", flags->range, "R: weights and profits in about [10, R] (lap: integer costs in [0, R))");
+  // the readers' limits: every generated file reads back
+  gen->add_option("--n", flags->n, "items (lap: rows), at most 10^8 (lap: 10^6)")
+      ->check(CLI::Range(std::int64_t{1}, solvers::kMaxFileItems));
+  gen->add_option("--m", flags->m, "knapsacks (1 for kp), at most 10^6 (lap: columns)")
+      ->check(CLI::Range(std::int64_t{1}, solvers::kMaxFileKnapsacks));
+  gen->add_option("--range", flags->range, "R: weights and profits in about [10, R] (lap: integer costs in [0, R)), R in [10, 10^12]")
+      ->check(CLI::Range(std::int64_t{10}, std::int64_t{1'000'000'000'000}));
   gen->add_option("--allow-probability", flags->allow_probability,
                   "mkp: probability that an item may use a knapsack (1: no restrictions)");
   gen->add_option("--costs", flags->costs, "lap: int (in [0, R)) or real (in [0, 1))")->check(CLI::IsMember({"int", "real"}));

@@ -10,6 +10,7 @@
 //   - any other key is an error naming its line.
 #include "model/config.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -20,6 +21,7 @@
 
 #include "model/error.h"
 #include "model/file_io.h"
+#include "model/scenario.h"
 
 namespace dta {
 
@@ -126,6 +128,16 @@ class ConfigReader {
     if (v <= 0.0) fail(e.line, e.key + ": " + e.value + " must be > 0");
     return v;
   }
+  // a value in [lo, hi]: the limits a scenario's numbers obey (model/scenario.h)
+  double within(const Entry& e, double lo, double hi) const {
+    double v = real(e);
+    if (!(v >= lo && v <= hi)) {
+      char range[64];
+      std::snprintf(range, sizeof range, "[%g, %g]", lo, hi);
+      fail(e.line, e.key + ": " + e.value + " is outside " + range);
+    }
+    return v;
+  }
   double weight(const Entry& e) {
     double v = real(e);
     if (v < 0.0)
@@ -169,13 +181,13 @@ class ConfigReader {
     else if (k == "MobileRobot.MaxTaskRange")
       u.d_max = positive(e);
     else if (k == "MobileRobot.Speed")
-      config_.default_speed = positive(e);
+      config_.default_speed = within(e, kMinSpeed, kMaxSpeed);
     else if (k == "MobileRobot.Endurance")
-      config_.endurance = positive(e);
+      config_.endurance = std::min(positive(e), within(e, 0.0, kMaxEndurance));
     else if (k == "World.Width")
-      config_.area.width = positive(e);
+      config_.area.width = within(e, kMinAreaSide, kMaxAreaSide);
     else if (k == "World.Height")
-      config_.area.height = positive(e);
+      config_.area.height = within(e, kMinAreaSide, kMaxAreaSide);
     else if (k == "AppMaxCycles")
       config_.max_cycles = cycles(e);
     else if (k == "MobileRobotClassPath" || k.rfind("App", 0) == 0)
@@ -267,8 +279,8 @@ StudyConfig parse_config(std::string_view text, const std::string& source,
 }
 
 StudyConfig read_config_file(const std::string& path, const ConfigOptions& options) {
-  if (!std::ifstream(path, std::ios::binary)) throw Error(path + ": cannot open configuration file");
-  return parse_config(read_file_text(path), path, options);
+  if (path != "-" && !std::ifstream(path, std::ios::binary)) throw Error(path + ": cannot open configuration file");
+  return parse_config(read_input_text(path), input_name(path), options);
 }
 
 }  // namespace dta

@@ -37,6 +37,7 @@ struct ConfigOptions {
 // Throws dta::Error with "source:line: what is wrong" for unknown keys, bad values, list gaps,
 // and for weights not summing to 1 (unless normalize_weights), naming the sum and the fix.
 StudyConfig parse_config(std::string_view text, const std::string& source, const ConfigOptions& options = {});
+// `-` reads standard input; a NUL byte or more than 1 GiB is an error (model/file_io.h)
 StudyConfig read_config_file(const std::string& path, const ConfigOptions& options = {});
 
 // The configuration in canonical form: every key of docs/model.md#configuration-files with its value (numbers in the

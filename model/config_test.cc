@@ -163,14 +163,16 @@ TEST(Config, StudyGuiAndLoggingKeysAreAcceptedAndListed) {
 TEST(Config, BadValuesNameTheLineAndTheKey) {
   EXPECT_EQ("c.cfg:1: MobileRobot.Speed: 'fast' is not a finite number",
             config_error("MobileRobot.Speed = fast\n"));
-  EXPECT_EQ("c.cfg:1: MobileRobot.Speed: 0 must be > 0", config_error("MobileRobot.Speed = 0\n"));
+  EXPECT_EQ("c.cfg:1: MobileRobot.Speed: 0 is outside [1e-06, 1e+09]", config_error("MobileRobot.Speed = 0\n"));
+  EXPECT_EQ("c.cfg:1: MobileRobot.Endurance: 1e300 is outside [0, 1e+15]", config_error("MobileRobot.Endurance = 1e300\n"));
   EXPECT_EQ("c.cfg:1: MobileRobot.Endurance: 'nan' is not a finite number",
             config_error("MobileRobot.Endurance = nan\n"));
   EXPECT_EQ("c.cfg:1: MobileRobot.MaxTaskRange: '' is not a finite number",
             config_error("MobileRobot.MaxTaskRange =\n"));
   EXPECT_EQ("c.cfg:1: MobileRobot.SigmoidProximitySValue: -5 must be > 0",
             config_error("MobileRobot.SigmoidProximitySValue = -5\n"));
-  EXPECT_EQ("c.cfg:1: World.Width: 0 must be > 0", config_error("World.Width = 0\n"));
+  EXPECT_EQ("c.cfg:1: World.Width: 0 is outside [0.001, 1e+09]", config_error("World.Width = 0\n"));
+  EXPECT_EQ("c.cfg:1: World.Height: 1e308 is outside [0.001, 1e+09]", config_error("World.Height = 1e308\n"));
   EXPECT_EQ("c.cfg:1: AppMaxCycles: '1.5' is not an integer", config_error("AppMaxCycles = 1.5\n"));
   EXPECT_EQ("c.cfg:1: AppMaxCycles: 0 must be in 1..2147483647",
             config_error("AppMaxCycles = 0\n"));

@@ -2,6 +2,7 @@
 // file, and errors name the path and the reason.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <string_view>
 
@@ -10,6 +11,19 @@ namespace dta {
 // The whole file at `path`; throws dta::Error "path: cannot open file: <reason>" or
 // "path: cannot read: <reason>" (a folder, an I/O error) rather than returning a short text.
 std::string read_file_text(const std::string& path);
+
+// the largest input file the readers of scenarios, configurations and solver instances take
+constexpr std::size_t kMaxInputBytes = std::size_t{1} << 30;  // 1 GiB
+
+// An input file of text (a scenario, a configuration, a solver instance): `-` reads standard
+// input. Stops reading, with dta::Error "NAME:LINE:COLUMN: byte 0x00 (NUL): not a text file" or
+// "NAME: larger than the input limit of 1 GiB", at the first NUL byte or past the limit, so an
+// endless or binary stream (/dev/zero, a device) ends with an error instead of filling memory.
+// NAME is input_name(path); `max_bytes` lowers the limit (tests).
+std::string read_input_text(const std::string& path, std::size_t max_bytes = kMaxInputBytes);
+
+// how errors name an input: the path, or "<stdin>" for `-`
+std::string input_name(const std::string& path);
 
 // Writes `text` to `path` atomically (a temporary file in the same folder, then rename), so a
 // reader never sees half a file; `durable` also fsyncs it before the rename (power loss). The

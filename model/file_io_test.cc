@@ -93,5 +93,37 @@ TEST(FileIo, ErrorsNameThePathAndTheReason) {
   fs::remove_all(dir);
 }
 
+
+// the message of the dta::Error that `f` throws, or "no error"
+template <class F>
+std::string error_of(F f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(FileIo, InputTextStopsAtANulByteAndPastTheLimit) {
+  const fs::path dir = fresh_folder("input");
+  const std::string text_file = (dir / "s.txt").string();
+  touch(text_file, "1.0: T<0> appears\n");
+  EXPECT_EQ("1.0: T<0> appears\n", read_input_text(text_file));
+  // the limit counts bytes: exactly at it is fine, one past it is not
+  EXPECT_EQ("1.0: T<0> appears\n", read_input_text(text_file, 18));
+  EXPECT_EQ(text_file + ": larger than the input limit of 17 bytes", error_of([&] { read_input_text(text_file, 17); }));
+  // a NUL byte is placed by line and column (1-based), whatever follows
+  const std::string binary = (dir / "b.bin").string();
+  std::ofstream(binary, std::ios::binary) << std::string("ab\nc\0d", 6);
+  EXPECT_EQ(binary + ":2:2: byte 0x00 (NUL): not a text file", error_of([&] { read_input_text(binary); }));
+  // an endless stream of zeros ends at once instead of filling memory
+  EXPECT_EQ("/dev/zero:1:1: byte 0x00 (NUL): not a text file", error_of([] { read_input_text("/dev/zero"); }));
+  EXPECT_EQ(dir.string() + ": cannot read: is a folder, not a file", error_of([&] { read_input_text(dir.string()); }));
+  EXPECT_EQ("<stdin>", input_name("-"));
+  EXPECT_EQ("a.txt", input_name("a.txt"));
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace dta

@@ -15,6 +15,13 @@ std::string num(double v) {
   return buf;
 }
 
+// a limit as people write it (1e+15, 0.001)
+std::string limit(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
 std::string robot_name(RobotId id) { return "UAV<" + std::to_string(id.value) + ">"; }
 std::string task_name(TaskId id) { return "T<" + std::to_string(id.value) + ">"; }
 
@@ -32,13 +39,13 @@ void check_robot(const Robot& r, const Area& area) {
   if (!std::isfinite(r.heading) || r.heading < 0.0 || r.heading >= 360.0) {
     throw Error(who + ": heading " + num(r.heading) + " is outside [0, 360)");
   }
-  if (r.speed && (!std::isfinite(*r.speed) || *r.speed <= 0.0)) {
-    throw Error(who + ": speed " + num(*r.speed) + " must be a finite number > 0");
+  if (r.speed && !(*r.speed >= kMinSpeed && *r.speed <= kMaxSpeed)) {
+    throw Error(who + ": speed " + num(*r.speed) + " is outside [" + limit(kMinSpeed) + ", " + limit(kMaxSpeed) + "]");
   }
   if (r.capabilities.empty()) throw Error(who + ": needs at least one capability");
   if (r.rank < 0) throw Error(who + ": rank " + std::to_string(r.rank) + " is negative");
-  if (!std::isfinite(r.enter_time) || r.enter_time < 0.0)
-    throw Error(who + ": enter time must be finite and >= 0");
+  if (!(r.enter_time >= 0.0 && r.enter_time <= kMaxScenarioTime))
+    throw Error(who + ": enter time must be in [0, " + limit(kMaxScenarioTime) + "]");
 }
 
 void check_task(const Task& t, const Area& area) {
@@ -48,8 +55,8 @@ void check_task(const Task& t, const Area& area) {
     throw Error(who + ": priority " + std::to_string(t.priority) + " is outside 1..5");
   }
   if (t.required.empty()) throw Error(who + ": requires at least one capability");
-  if (!std::isfinite(t.appear_time) || t.appear_time < 0.0)
-    throw Error(who + ": appear time must be finite and >= 0");
+  if (!(t.appear_time >= 0.0 && t.appear_time <= kMaxScenarioTime))
+    throw Error(who + ": appear time must be in [0, " + limit(kMaxScenarioTime) + "]");
 }
 
 }  // namespace
@@ -61,10 +68,10 @@ Scenario::Scenario(Area area, std::vector<Robot> robots, std::vector<Task> tasks
       tasks_(std::move(tasks)),
       events_(std::move(events)) {
   // the area
-  if (!std::isfinite(area_.width) || !std::isfinite(area_.height) || area_.width <= 0.0 ||
-      area_.height <= 0.0) {
-    throw Error("scenario area " + num(area_.width) + " x " + num(area_.height) +
-                " must have a finite, positive width and height");
+  const auto side_ok = [](double side) { return side >= kMinAreaSide && side <= kMaxAreaSide; };
+  if (!side_ok(area_.width) || !side_ok(area_.height)) {
+    throw Error("scenario area " + num(area_.width) + " x " + num(area_.height) + " must have a width and height in [" +
+                limit(kMinAreaSide) + ", " + limit(kMaxAreaSide) + "]");
   }
   // dense ids in order, and each value in range
   for (std::size_t i = 0; i < robots_.size(); ++i) {
@@ -118,8 +125,8 @@ Scenario::Scenario(Area area, std::vector<Robot> robots, std::vector<Task> tasks
   for (std::size_t e = 0; e < events_.size(); ++e) {
     const Event& ev = events_[e];
     const std::string what = "event " + std::to_string(e) + " (time " + num(ev.time) + ")";
-    if (!std::isfinite(ev.time) || ev.time < 0.0)
-      throw Error(what + ": time must be finite and >= 0");
+    if (!(ev.time >= 0.0 && ev.time <= kMaxScenarioTime))
+      throw Error(what + ": time must be in [0, " + limit(kMaxScenarioTime) + "]");
     if (ev.time < last_time) {
       throw Error(what + ": time goes back (the previous command is at time " + num(last_time) +
                   ")");
@@ -178,6 +185,33 @@ Scenario::Scenario(Area area, std::vector<Robot> robots, std::vector<Task> tasks
     throw Error("task " + task_name(TaskId{static_cast<std::int32_t>(tasks_introduced)}) +
                 " is never introduced");
   }
+}
+
+std::vector<std::string> scenario_notes(const Scenario& scenario, int max_cycles) {
+  std::vector<std::string> notes;
+  std::vector<bool> failed(scenario.robots().size(), false);
+  int past_horizon = 0;
+  std::string first_past;
+  for (const Event& ev : scenario.events()) {
+    if (std::ceil(ev.time) >= static_cast<double>(max_cycles)) {
+      if (past_horizon++ == 0) first_past = num(ev.time);
+      continue;
+    }
+    if (const auto* fails = std::get_if<RobotFails>(&ev.body)) {
+      failed[static_cast<std::size_t>(fails->robot.value)] = true;
+    } else if (const auto* sent = std::get_if<TaskTransmitted>(&ev.body)) {
+      if (failed[static_cast<std::size_t>(sent->to.value)]) {
+        notes.push_back(task_name(sent->task) + " is transmitted to " + robot_name(sent->to) + " at time " + num(ev.time) +
+                        ", after it failed: no robot hears of it");
+      }
+    }
+  }
+  if (past_horizon > 0) {
+    notes.push_back(std::to_string(past_horizon) + (past_horizon == 1 ? " command is" : " commands are") +
+                    " at or past the horizon of " + std::to_string(max_cycles) + " cycles (the first at time " + first_past +
+                    ") and never run" + " (set AppMaxCycles or --max-cycles to include them)");
+  }
+  return notes;
 }
 
 }  // namespace dta

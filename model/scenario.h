@@ -3,7 +3,8 @@
 // A scenario is the list of timed commands of a scenario file, in file order, plus the
 // area. Ids are dense: the k-th robot to enter has RobotId{k}, the k-th task introduced
 // (by `appears`, `generates` or `transmitted to`) has TaskId{k}; commands are in
-// non-decreasing time. The constructor checks all of this and throws dta::Error.
+// non-decreasing time; numbers lie within the limits below. The constructor checks all of this
+// and throws dta::Error.
 #pragma once
 
 #include <optional>
@@ -16,6 +17,17 @@
 #include "model/ids.h"
 
 namespace dta {
+
+// The ranges a scenario's numbers must lie in (docs/model.md#scenario-files, Limits). Within
+// them every time, distance, travel time and energy converts to whole cycles or weight units
+// without overflow (a distance is at most about 1.5e9, a travel time at most about 1.5e15
+// cycles), and squared distances neither underflow nor overflow.
+inline constexpr double kMaxScenarioTime = 1e15;  // cycles: enter, appear and command times
+inline constexpr double kMinAreaSide = 1e-3;      // width and height of the area
+inline constexpr double kMaxAreaSide = 1e9;
+inline constexpr double kMinSpeed = 1e-6;         // distance per cycle
+inline constexpr double kMaxSpeed = 1e9;
+inline constexpr double kMaxEndurance = 1e15;     // distance
 
 struct Task {
   TaskId id;
@@ -95,11 +107,18 @@ class Scenario {
   std::vector<Event> events_;
 };
 
+// What a valid scenario holds that no allocator can use, one sentence each, in command order:
+// a command at or past the horizon (its cycle ceil(t) >= max_cycles: it never runs), and a task
+// transmitted to a robot that has failed by then (nobody hears of it; it still counts among the
+// scenario's tasks). `dta scenario check` prints them as notes (docs/model.md#scenario-files).
+std::vector<std::string> scenario_notes(const Scenario& scenario, int max_cycles);
+
 // Scenario files (docs/model.md#scenario-files). `source` names the input in error messages ("file:line:column: ...").
 // The grammar and the choices where docs/model.md#scenario-files is silent (e.g. `with speed<v>` may be omitted) are
 // written at the top of model/scenario_io.cc.
 // `default_area` applies when the file has no `area<w,h>.` command.
 Scenario parse_scenario(std::string_view text, const std::string& source, Area default_area = {});
+// `-` reads standard input; a NUL byte or more than 1 GiB is an error (model/file_io.h)
 Scenario read_scenario_file(const std::string& path, Area default_area = {});
 // Canonical text; `area<w,h>.` first when the area is not `default_area`.
 std::string write_scenario(const Scenario& scenario, Area default_area = {});

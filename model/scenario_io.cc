@@ -71,6 +71,9 @@ std::string brief(double v) {
   return std::string(buf, end);
 }
 
+// the range an area's width and height must lie in
+std::string area_range() { return "[" + brief(kMinAreaSide) + ", " + brief(kMaxAreaSide) + "]"; }
+
 struct Pos {
   std::size_t line = 1;
   std::size_t column = 1;
@@ -441,10 +444,10 @@ class Parser {
     expect_word("area", "'area'");
     expect_char('<', "'<' after 'area'");
     auto [w, wt] = read_real("area width");
-    if (w <= 0.0) fail(wt.pos, "area width " + quoted(wt.text) + " must be > 0");
+    if (!(w >= kMinAreaSide && w <= kMaxAreaSide)) fail(wt.pos, "area width " + quoted(wt.text) + " is outside " + area_range());
     expect_char(',', "',' between the area width and height");
     auto [h, ht] = read_real("area height");
-    if (h <= 0.0) fail(ht.pos, "area height " + quoted(ht.text) + " must be > 0");
+    if (!(h >= kMinAreaSide && h <= kMaxAreaSide)) fail(ht.pos, "area height " + quoted(ht.text) + " is outside " + area_range());
     expect_char('>', "'>' after the area height");
     end_command();
     area_ = Area{w, h};
@@ -466,6 +469,10 @@ class Parser {
     }
     auto [time, tt] = read_real("time");
     if (time < 0.0) fail(tt.pos, "time " + quoted(tt.text) + " is negative");
+    if (time > kMaxScenarioTime) {
+      fail(tt.pos, "time " + quoted(tt.text) + " is past the largest time a scenario may hold (" + brief(kMaxScenarioTime) +
+                       " cycles)");
+    }
     if (time < last_time_) {
       fail(tt.pos, "time " + quoted(tt.text) + " is earlier than the previous command's time " +
                        brief(last_time_) + " (times must not decrease)");
@@ -534,7 +541,9 @@ class Parser {
     if (w.text == "speed") {
       expect_char('<', "'<' after 'speed'");
       auto [v, vt] = read_real("speed");
-      if (v <= 0.0) fail(vt.pos, "speed " + quoted(vt.text) + " must be > 0");
+      if (!(v >= kMinSpeed && v <= kMaxSpeed)) {
+        fail(vt.pos, "speed " + quoted(vt.text) + " is outside [" + brief(kMinSpeed) + ", " + brief(kMaxSpeed) + "]");
+      }
       r.speed = v;
       expect_char('>', "'>' after the speed");
       expect_word("and", "'and' after speed<...>");
@@ -646,7 +655,7 @@ Scenario parse_scenario(std::string_view text, const std::string& source, Area d
 }
 
 Scenario read_scenario_file(const std::string& path, Area default_area) {
-  return parse_scenario(read_file_text(path), path, default_area);
+  return parse_scenario(read_input_text(path), input_name(path), default_area);
 }
 
 std::string write_scenario(const Scenario& scenario, Area default_area) {

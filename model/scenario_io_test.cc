@@ -412,7 +412,7 @@ class RandomScenarioMaker {
     r.id = RobotId{static_cast<std::int32_t>(robots_.size())};
     r.position = point();
     r.heading = std::min(awkward(0.0, 360.0), std::nextafter(360.0, 0.0));
-    if (rng_.bernoulli(0.8)) r.speed = rng_.bernoulli(0.5) ? 1.0 : awkward(1e-6, 50.0) + 1e-9;
+    if (rng_.bernoulli(0.8)) r.speed = rng_.bernoulli(0.5) ? 1.0 : std::max(kMinSpeed, awkward(kMinSpeed, 50.0));
     r.capabilities = caps();
     r.rank = static_cast<int>(rng_.uniform_int(rng_.bernoulli(0.1) ? 2147483647u : 10u));
     r.enter_time = t;
@@ -624,8 +624,13 @@ TEST_F(ScenarioChecks, TimesAndWhoMayAct) {
   EXPECT_EQ("event 1 (time 1): time goes back (the previous command is at time 2)",
             check({robot(0, 2)}, {task(0, 1)},
                   {{2, RobotEnters{RobotId{0}}}, {1, TaskAppears{TaskId{0}}}}));
-  EXPECT_EQ("event 0 (time -1): time must be finite and >= 0",
+  EXPECT_EQ("event 0 (time -1): time must be in [0, 1e+15]",
             check({}, {}, {{-1, RobotFails{RobotId{0}}}}));
+  // past the largest time a cycle count can hold (an undefined conversion otherwise)
+  EXPECT_EQ("event 0 (time 2000000000000000): time must be in [0, 1e+15]", check({}, {}, {{2e15, RobotFails{RobotId{0}}}}));
+  Task late = task(0);
+  late.appear_time = 1e300;
+  EXPECT_EQ("task T<0>: appear time must be in [0, 1e+15]", check({}, {late}, {{1e300, TaskAppears{TaskId{0}}}}));
   EXPECT_EQ("event 0 (time 0): robot UAV<0> fails before it enters",
             check({robot(0)}, {}, {{0, RobotFails{RobotId{0}}}}));
   EXPECT_EQ("event 2 (time 0): robot UAV<0> fails twice", check({robot(0)}, {},
@@ -666,7 +671,9 @@ TEST_F(ScenarioChecks, ValuesInRange) {
   EXPECT_EQ("robot UAV<0>: heading 360 is outside [0, 360)", check({r}, {}, one_robot));
   r = robot(0);
   r.speed = 0.0;
-  EXPECT_EQ("robot UAV<0>: speed 0 must be a finite number > 0", check({r}, {}, one_robot));
+  EXPECT_EQ("robot UAV<0>: speed 0 is outside [1e-06, 1e+09]", check({r}, {}, one_robot));
+  r.speed = 1e-300;
+  EXPECT_EQ("robot UAV<0>: speed 1e-300 is outside [1e-06, 1e+09]", check({r}, {}, one_robot));
   r = robot(0);
   r.rank = -1;
   EXPECT_EQ("robot UAV<0>: rank -1 is negative", check({r}, {}, one_robot));
@@ -684,8 +691,34 @@ TEST_F(ScenarioChecks, ValuesInRange) {
   t.position = {2, 50};
   EXPECT_EQ("task T<0>: position (2, 50) is outside the area [0, 10] x [0, 10]",
             check({}, {t}, one_task, Area{10, 10}));
-  EXPECT_EQ("scenario area 0 x 10 must have a finite, positive width and height",
-            check({}, {}, {}, Area{0, 10}));
+  EXPECT_EQ("scenario area 0 x 10 must have a width and height in [0.001, 1e+09]", check({}, {}, {}, Area{0, 10}));
+  // squared distances would underflow, or distances overflow the oracle's weights
+  EXPECT_EQ("scenario area 9.9999999999999998e-201 x 1 must have a width and height in [0.001, 1e+09]",
+            check({}, {}, {}, Area{1e-200, 1}));
+  EXPECT_EQ("scenario area 800 x 1e+308 must have a width and height in [0.001, 1e+09]",
+            check({}, {}, {}, Area{800, 1e308}));
+  EXPECT_EQ("", check({}, {}, {}, Area{1e-3, 1e9}));
+}
+
+
+TEST(ScenarioNotes, CommandsPastTheHorizonAndTasksSentToFailedRobots) {
+  const Scenario s = parse_scenario(
+      "1.0: UAV<0> enters at pt<200, 200> heading<0> with speed<1> and capability<BOMB> and rank<0>.\n"
+      "2.0: T<0> transmitted to UAV<0> from user pt<10,10> with priority<2> requiring capability<BOMB>.\n"
+      "3.0: UAV<0> fails.\n"
+      "4.0: T<1> transmitted to UAV<0> from user pt<10,10> with priority<2> requiring capability<BOMB>.\n"
+      "9999.5: T<2> appears at pt<1, 1> with priority<1> requiring capability<BOMB>.\n"
+      "20000: T<3> appears at pt<1, 1> with priority<1> requiring capability<BOMB>.\n",
+      "n.txt");
+  // T<0> reached the robot before it failed; T<1> did not. 9999.5 runs in cycle 10000, past a
+  // horizon of 10000 cycles (0..9999), as does 20000
+  EXPECT_EQ((std::vector<std::string>{
+                "T<1> is transmitted to UAV<0> at time 4, after it failed: no robot hears of it",
+                "2 commands are at or past the horizon of 10000 cycles (the first at time 9999.5) and never run (set "
+                "AppMaxCycles or --max-cycles to include them)"}),
+            scenario_notes(s, 10000));
+  // a longer horizon runs them
+  EXPECT_EQ(1u, scenario_notes(s, 20001).size());
 }
 
 }  // namespace

@@ -15,13 +15,16 @@ namespace {
 
 std::size_t sz(int v) { return static_cast<std::size_t>(v); }
 
-// the cycle a step at time t runs in (docs/model.md#scenario-files: the first k >= t)
+// the cycle a step at time t runs in (docs/model.md#scenario-files: the first k >= t); a
+// scenario's times are at most kMaxScenarioTime, far inside the integers
 std::int64_t step_cycle(double time) { return static_cast<std::int64_t>(std::ceil(time)); }
 
 // whole cycles to cover distance d at speed v, at least one (one completion per cycle); a hair
 // of tolerance so that floating-point steps of the simulator are never faster than the model
 std::int64_t legs(double d, double v) {
-  const double c = std::ceil(d / v - 1e-9);
+  // within a scenario's limits d / v is at most about 1.5e15; the clamp keeps any other input
+  // from an undefined conversion (such a leg is past every horizon anyway)
+  const double c = std::min(std::ceil(d / v - 1e-9), 4e18);
   return std::max<std::int64_t>(1, static_cast<std::int64_t>(c));
 }
 
@@ -41,7 +44,9 @@ void OracleOptions::validate() const {
   exact.validate();
   route.validate();
   if (max_cycles < 1) throw Error("oracle options: max_cycles must be >= 1");
-  if (!(default_speed > 0.0) || !std::isfinite(default_speed)) throw Error("oracle options: default_speed must be > 0");
+  if (!(default_speed >= kMinSpeed && default_speed <= kMaxSpeed)) {
+    throw Error("oracle options: default_speed must be in [" + std::to_string(kMinSpeed) + ", " + std::to_string(kMaxSpeed) + "]");
+  }
 }
 
 OracleResult oracle_firstfit(const Scenario& scenario, const UtilityFunction& utility, const OracleOptions& options) {

@@ -1,4 +1,4 @@
-// Speed of the linear assignment solver on dense random matrices (the cells of issue 5):
+// Speed of the linear assignment solver on dense random matrices:
 // 1000 x 1000 and 4000 x 4000 square, 1000 x 4000 and 4000 x 1000 rectangular, integer costs
 // in [0, 1000) and real costs in [0, 1), 10 seeds per cell. Each (cell, seed) is one
 // benchmark; at the end the median over the seeds of every cell is printed, in wall seconds

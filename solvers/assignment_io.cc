@@ -19,8 +19,8 @@ namespace dta::solvers {
 
 namespace {
 
-constexpr long long kMaxSide = 1'000'000;
-constexpr long long kMaxCells = 100'000'000;
+constexpr long long kMaxSide = kMaxFileSide;
+constexpr long long kMaxCells = kMaxFileCells;
 constexpr double kMaxAbsCost = 1e100;
 
 bool is_space(char ch) { return ch == ' ' || ch == '\t' || ch == '\r' || ch == '\f' || ch == '\v'; }
@@ -154,8 +154,8 @@ AssignmentInstance parse_assignment(std::istream& in, const std::string& name) {
 }
 
 AssignmentInstance read_assignment_file(const std::string& path) {
-  std::istringstream in(read_file_text(path));
-  return parse_assignment(in, path);
+  std::istringstream in(read_input_text(path));
+  return parse_assignment(in, input_name(path));
 }
 
 void write_assignment(std::ostream& out, const AssignmentInstance& instance) {

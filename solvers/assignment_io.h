@@ -24,8 +24,13 @@
 
 namespace dta::solvers {
 
+// the largest matrices the reader takes (and the generator makes)
+inline constexpr long long kMaxFileSide = 1'000'000;    // rows, and columns
+inline constexpr long long kMaxFileCells = 100'000'000;  // rows x columns
+
 // `name` is the file name used in error messages
 AssignmentInstance parse_assignment(std::istream& in, const std::string& name);
+// `-` reads standard input; a NUL byte or more than 1 GiB is an error (model/file_io.h)
 AssignmentInstance read_assignment_file(const std::string& path);
 
 void write_assignment(std::ostream& out, const AssignmentInstance& instance);

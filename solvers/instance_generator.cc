@@ -7,6 +7,8 @@
 
 #include "model/error.h"
 #include "model/random.h"
+#include "solvers/assignment_io.h"
+#include "solvers/instance_io.h"
 
 namespace dta::solvers {
 
@@ -152,8 +154,13 @@ std::string capacity_kind_names() {
 }
 
 void GeneratorOptions::validate() const {
-  if (n < 1) throw Error("GeneratorOptions.n: must be >= 1, got " + std::to_string(n));
-  if (m < 1) throw Error("GeneratorOptions.m: must be >= 1, got " + std::to_string(m));
+  // the readers' limits, so that every generated instance can be read back
+  if (n < 1 || n > kMaxFileItems) {
+    throw Error("GeneratorOptions.n: must be in [1, " + std::to_string(kMaxFileItems) + "], got " + std::to_string(n));
+  }
+  if (m < 1 || m > kMaxFileKnapsacks) {
+    throw Error("GeneratorOptions.m: must be in [1, " + std::to_string(kMaxFileKnapsacks) + "], got " + std::to_string(m));
+  }
   if (range < 10 || range > 1'000'000'000'000) {
     throw Error("GeneratorOptions.range: must be in [10, 10^12], got " + std::to_string(range));
   }
@@ -169,6 +176,11 @@ void GeneratorOptions::validate() const {
 
 MkpInstance generate_mkp(const GeneratorOptions& options) {
   options.validate();
+  if (options.allow_probability < 1.0 &&
+      static_cast<double>(options.n) * static_cast<double>(options.m) > static_cast<double>(kMaxFileAllowEntries)) {
+    throw Error("GeneratorOptions: restrictions on n * m = " + std::to_string(static_cast<double>(options.n) * options.m) +
+                " pairs exceed the " + std::to_string(kMaxFileAllowEntries) + " entries a file may list");
+  }
   Rng rng(options.seed);
   MkpInstance out;
   int draw = 0;
@@ -211,6 +223,11 @@ KnapsackInstance generate_knapsack(const GeneratorOptions& options) {
 
 AssignmentInstance generate_assignment(const GeneratorOptions& options) {
   options.validate();
+  if (options.n > kMaxFileSide || options.m > kMaxFileSide ||
+      static_cast<double>(options.n) * static_cast<double>(options.m) > static_cast<double>(kMaxFileCells)) {
+    throw Error("GeneratorOptions: an assignment matrix has at most " + std::to_string(kMaxFileSide) + " rows and columns and " +
+                std::to_string(kMaxFileCells) + " cells, got " + std::to_string(options.n) + " x " + std::to_string(options.m));
+  }
   Rng rng(options.seed);
   AssignmentInstance out;
   out.rows = options.n;

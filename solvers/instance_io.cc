@@ -17,9 +17,9 @@ namespace dta::solvers {
 
 namespace {
 
-constexpr std::int64_t kMaxItems = 100'000'000;
-constexpr std::int64_t kMaxKnapsacks = 1'000'000;
-constexpr std::int64_t kMaxAllowedEntries = 1'000'000'000;
+constexpr std::int64_t kMaxItems = kMaxFileItems;
+constexpr std::int64_t kMaxKnapsacks = kMaxFileKnapsacks;
+constexpr std::int64_t kMaxAllowedEntries = kMaxFileAllowEntries;
 
 // reads the meaningful lines of a file one by one, splitting them into tokens
 class LineReader {
@@ -195,13 +195,13 @@ KnapsackInstance parse_knapsack(std::istream& in, const std::string& name) {
 }
 
 MkpInstance read_mkp_file(const std::string& path) {
-  std::istringstream in(read_file_text(path));
-  return parse_mkp(in, path);
+  std::istringstream in(read_input_text(path));
+  return parse_mkp(in, input_name(path));
 }
 
 KnapsackInstance read_knapsack_file(const std::string& path) {
-  std::istringstream in(read_file_text(path));
-  return parse_knapsack(in, path);
+  std::istringstream in(read_input_text(path));
+  return parse_knapsack(in, input_name(path));
 }
 
 void write_mkp(std::ostream& out, const MkpInstance& instance) {

@@ -18,6 +18,7 @@
 //   dta::solvers::write_mkp_file("b.mkp", mkp);
 #pragma once
 
+#include <cstdint>
 #include <iosfwd>
 #include <string>
 
@@ -25,11 +26,17 @@
 
 namespace dta::solvers {
 
+// the largest instances the readers take (and the generator makes)
+inline constexpr std::int64_t kMaxFileItems = 100'000'000;          // n
+inline constexpr std::int64_t kMaxFileKnapsacks = 1'000'000;        // m
+inline constexpr std::int64_t kMaxFileAllowEntries = 1'000'000'000;  // knapsacks listed on `allow` lines
+
 // `name` is the file name used in error messages
 MkpInstance parse_mkp(std::istream& in, const std::string& name);
 // as parse_mkp, and the file must have m = 1 and no restriction lines
 KnapsackInstance parse_knapsack(std::istream& in, const std::string& name);
 
+// `-` reads standard input; a NUL byte or more than 1 GiB is an error (model/file_io.h)
 MkpInstance read_mkp_file(const std::string& path);
 KnapsackInstance read_knapsack_file(const std::string& path);
 

@@ -359,5 +359,66 @@ TEST(BadInputDevices, DevicesAndLinksStayWhatTheyAre) {
   EXPECT_TRUE(std::filesystem::is_character_file("/dev/full"));
 }
 
+
+// endless and binary inputs end at once with an error naming the byte; `-` reads standard input
+TEST(BadInputStreams, EndlessOrBinaryInputIsRejectedAndDashReadsStandardInput) {
+  const std::string nul = "/dev/zero:1:1: byte 0x00 (NUL): not a text file";
+  for (const std::string cmd : {"scenario show", "solve kp", "solve mkp", "solve lap"}) {
+    SCOPED_TRACE(cmd);
+    std::vector<std::string> args;
+    std::istringstream words(cmd);
+    for (std::string w; words >> w;) args.push_back(w);
+    args.push_back("/dev/zero");
+    const testing::CommandResult r = run_dta(args);
+    EXPECT_EQ(1, r.exit_code) << r.err;
+    EXPECT_EQ("dta: error: " + nul + "\n", r.err);
+  }
+  // check prints one line per file, the error in place of the summary
+  const testing::CommandResult checked = run_dta({"scenario", "check", "/dev/zero"});
+  EXPECT_EQ(1, checked.exit_code);
+  EXPECT_EQ(nul + "\n", checked.out);
+  const std::string scenario = "1.0: UAV<0> enters at pt<10, 10> heading<0> with speed<1> and capability<EO> and rank<0>.\n";
+  const testing::CommandResult shown = run_dta({"scenario", "show", "-"}, scenario);
+  ASSERT_EQ(0, shown.exit_code) << shown.err;
+  EXPECT_NE(std::string::npos, shown.out.find("UAV<0> enters at pt<10")) << shown.out;
+  // errors in standard input are placed as in a file
+  const testing::CommandResult bad = run_dta({"scenario", "check", "-"}, "1.0: UAV<0> flies.\n");
+  EXPECT_EQ(1, bad.exit_code);
+  EXPECT_EQ(0u, bad.out.find("<stdin>:1:")) << bad.out;
+  const testing::CommandResult kp = run_dta({"solve", "kp", "-"}, "2 1\n3 2\n4 3\n4\n");
+  ASSERT_EQ(0, kp.exit_code) << kp.err;
+  EXPECT_NE(std::string::npos, kp.out.find("value: 4\n")) << kp.out;
+}
+
+
+// the generator stops where the readers stop, and its errors name the flags
+TEST(BadInputGenerate, SizesBeyondTheReadersNameTheFlag) {
+  struct SizeCase {
+    std::vector<std::string> args;
+    std::string flag;
+  };
+  const std::vector<SizeCase> cases = {
+      {{"--problem", "lap", "--n", "1000000000", "--m", "1000000000"}, "--n"},
+      {{"--problem", "lap", "--n", "20000", "--m", "20000"}, "--n, --m"},
+      {{"--problem", "mkp", "--n", "100", "--m", "2000000"}, "--m"},
+      {{"--problem", "mkp", "--n", "100000", "--m", "100000", "--allow-probability", "0.5"}, "--n, --m"},
+      {{"--problem", "kp", "--n", "100000000", "--range", "1000000000000"}, "--n, --range"},
+      {{"--problem", "kp", "--range", "5"}, "--range"},
+  };
+  for (const SizeCase& c : cases) {
+    std::vector<std::string> args = {"instance", "generate"};
+    args.insert(args.end(), c.args.begin(), c.args.end());
+    const testing::CommandResult r = run_dta(args);
+    SCOPED_TRACE(::testing::Message() << c.flag << ": " << r.err);
+    EXPECT_NE(0, r.exit_code);
+    // the first line names the flag: "dta: error: --n, --m: ..." or CLI11's "--n: Value ..."
+    const std::string first = r.err.substr(0, r.err.find('\n'));
+    EXPECT_TRUE(first.rfind("dta: error: " + c.flag + ":", 0) == 0 || first.rfind(c.flag + ":", 0) == 0);
+    EXPECT_EQ(std::string::npos, r.err.find("GeneratorOptions"));
+    EXPECT_EQ(std::string::npos, r.err.find("bad_alloc"));
+    EXPECT_TRUE(r.out.empty());
+  }
+}
+
 }  // namespace
 }  // namespace dta
