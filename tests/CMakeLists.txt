@@ -29,7 +29,7 @@ add_test(NAME golden_hashes
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden_hashes.sh $<TARGET_FILE:dta> ${CMAKE_CURRENT_BINARY_DIR}/golden_hashes)
 set_tests_properties(golden_hashes PROPERTIES TIMEOUT 300 LABELS threaded)
 
-# references: every docs/model.md#section that code, data and documents cite exists, nothing
+# references: every section of docs/model.md that code, data and documents cite exists, nothing
 # cites the workspace SPEC, no comment names an issue or a session (and the checker can fail)
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
 add_test(NAME doc_references
