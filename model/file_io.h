@@ -24,4 +24,8 @@ void write_file_atomically(const std::string& path, std::string_view text, bool 
 // O_APPEND one call keeps a line whole); throws dta::Error "path: cannot write: <reason>".
 void write_all(int fd, std::string_view text, const std::string& path);
 
+// Makes the folder `dir` and its parents if missing; throws dta::Error
+// "dir: cannot create the folder: <reason>" (a path that cannot be a folder).
+void make_output_folder(const std::string& dir);
+
 }  // namespace dta
