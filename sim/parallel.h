@@ -13,12 +13,17 @@
 //     for (std::size_t i; (i = next.fetch_add(1)) < n;) out[i] = work(i);
 //   });
 // The first exception thrown by a body is rethrown once every worker has stopped.
+//
+// parallel_for(count, threads, f) is that loop: every study (bench, gap, hardness online,
+// run, tune) runs its jobs through it, so they share one pool and one error rule.
 #pragma once
 
 #include <oneapi/tbb/global_control.h>
 #include <oneapi/tbb/parallel_for.h>
 #include <oneapi/tbb/task_arena.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cstddef>
 #include <exception>
 #include <mutex>
@@ -60,6 +65,31 @@ void run_workers(int threads, Body&& body) {
         tbb::simple_partitioner());
   });
 #endif
+}
+
+// Calls f(i) for every i in [0, count) on min(threads, count) workers (threads <= 0: the
+// machine's concurrency), each taking the next index until none is left, so results placed at
+// their index do not depend on the thread count. Once a call throws, no worker takes another
+// index, and the first exception is rethrown when all have stopped.
+template <class F>
+void parallel_for(std::size_t count, int threads, F&& f) {
+  if (count == 0) return;
+  const int n = threads > 0 ? threads : tbb::info::default_concurrency();
+  const int workers = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(n), count));
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> failed{false};
+  run_workers(workers, [&](int /*worker*/) {
+    while (!failed.load(std::memory_order_relaxed)) {
+      const std::size_t i = next.fetch_add(1);
+      if (i >= count) break;
+      try {
+        f(i);
+      } catch (...) {
+        failed = true;
+        throw;
+      }
+    }
+  });
 }
 
 }  // namespace dta
