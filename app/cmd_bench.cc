@@ -20,8 +20,8 @@
 #include "model/config.h"
 #include "model/error.h"
 #include "model/generator.h"
-#include "sim/bench_results.h"
-#include "sim/harness.h"
+#include "benchmarks/bench_results.h"
+#include "benchmarks/harness.h"
 
 namespace dta::app {
 

@@ -14,7 +14,7 @@
 #include "model/error.h"
 #include "model/generator.h"
 #include "model/random.h"
-#include "sim/bench_results.h"
+#include "benchmarks/bench_results.h"
 #include "tuning/tuner.h"
 
 namespace dta::app {

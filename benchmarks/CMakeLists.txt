@@ -1,9 +1,13 @@
-# benchmarks: the study's experiments as named suites (data), and Google Benchmark programs.
+# benchmarks: the study layer. The study's experiments as named suites (data), the resumable
+# parallel harness and its result files; and Google Benchmark
+# programs.
 add_library(dta_benchmarks
   suites.cc
+  bench_results.cc
+  harness.cc
 )
 target_include_directories(dta_benchmarks PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(dta_benchmarks PUBLIC dta_sim PRIVATE dta_build_flags)
+target_link_libraries(dta_benchmarks PUBLIC dta_sim PRIVATE nlohmann_json::nlohmann_json dta_build_flags)
 
 # Google Benchmark programs (not ctests)
 if(DTA_BUILD_BENCHMARKS)
@@ -13,4 +17,6 @@ endif()
 
 if(DTA_BUILD_TESTS)
   dta_add_test(benchmarks_test SOURCES suites_test.cc LIBS dta_benchmarks)
+  dta_add_test(harness_test SOURCES harness_test.cc LIBS dta_benchmarks nlohmann_json::nlohmann_json
+    LABELS threaded)  # the harness on 2 threads
 endif()

@@ -22,7 +22,7 @@
 #include "model/geometry.h"
 #include "model/utility.h"
 #include "sim/allocator.h"
-#include "sim/harness.h"
+#include "benchmarks/harness.h"
 #include "sim/run.h"
 
 namespace dta {

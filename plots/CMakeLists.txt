@@ -7,7 +7,7 @@ add_library(dta_plots
   replay.cc
 )
 target_include_directories(dta_plots PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(dta_plots PUBLIC dta_sim PRIVATE nlohmann_json::nlohmann_json dta_build_flags)
+target_link_libraries(dta_plots PUBLIC dta_benchmarks PRIVATE nlohmann_json::nlohmann_json dta_build_flags)
 
 if(DTA_BUILD_TESTS)
   dta_add_test(plots_test SOURCES plots_test.cc LIBS dta_plots dta_benchmarks)

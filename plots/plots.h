@@ -20,7 +20,7 @@
 #include <string_view>
 #include <vector>
 
-#include "sim/bench_results.h"
+#include "benchmarks/bench_results.h"
 
 namespace dta {
 

@@ -10,12 +10,10 @@ add_library(dta_sim
   run.cc
   verification.cc
   stats.cc
-  bench_results.cc
-  harness.cc
 )
 target_include_directories(dta_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dta_sim PUBLIC dta_oracle dta_solvers dta_model PRIVATE dta_build_flags)
-target_link_libraries(dta_sim PRIVATE TBB::tbb nlohmann_json::nlohmann_json)  # the benchmark harness
+target_link_libraries(dta_sim PUBLIC TBB::tbb)  # sim/parallel.h: the one parallel-for of every study
 
 if(DTA_BUILD_TESTS)
   dta_add_test(sim_test
@@ -28,8 +26,7 @@ if(DTA_BUILD_TESTS)
       ssi_test.cc
       cbba_test.cc
       range_test.cc
+      stats_test.cc
     LIBS dta_sim
     LABELS threaded)  # properties_test: the golden hash on 1 and 2 threads
-  dta_add_test(harness_test SOURCES stats_test.cc harness_test.cc LIBS dta_sim nlohmann_json::nlohmann_json
-    LABELS threaded)  # the harness on 2 threads
 endif()

@@ -20,7 +20,7 @@
 #include "model/error.h"
 #include "model/file_io.h"
 #include "model/random.h"
-#include "sim/bench_results.h"
+#include "model/hash.h"
 #include "sim/parallel.h"
 
 namespace dta {

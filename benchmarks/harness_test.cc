@@ -1,4 +1,4 @@
-#include "sim/harness.h"
+#include "benchmarks/harness.h"
 
 #include <gtest/gtest.h>
 #include <fcntl.h>
@@ -14,7 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "model/error.h"
-#include "sim/bench_results.h"
+#include "benchmarks/bench_results.h"
 #include "sim/stats.h"
 
 namespace dta {

@@ -1,4 +1,4 @@
-#include "sim/harness.h"
+#include "benchmarks/harness.h"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -12,14 +12,14 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <mutex>
-#include <sstream>
 #include <thread>
 
 #include "model/error.h"
 #include "model/file_io.h"
 #include "model/random.h"
+#include "model/results_log.h"
+#include "model/seed_streams.h"
 #include "sim/parallel.h"
 
 namespace dta {
@@ -28,82 +28,10 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-constexpr std::uint64_t kRunStream = 0x72756e;  // "run"
 const char* const kLogMagic = "#dta-bench-log 1 ";
 
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-std::string log_line(const std::string& row) { return row + "," + hex64(fnv1a(row)) + "\n"; }
-
-// the log's finished rows, with torn or corrupt lines dropped
-struct LogContents {
-  bool exists = false;
-  bool needs_rewrite = false;        // a line was dropped or the header was torn
-  std::vector<std::string> lines;    // valid row texts (without checksum), in file order
-  std::vector<RunRow> rows;          // the same, parsed
-  std::size_t dropped = 0;
-};
-
-LogContents read_log(const BenchPlan& plan, const std::string& path) {
-  LogContents log;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return log;
-  std::ostringstream buf;
-  buf << in.rdbuf();
-  const std::string text = buf.str();
-  log.exists = true;
-  const std::string header = kLogMagic + plan.meta.fingerprint;
-  const std::size_t first_end = text.find('\n');
-  if (first_end == std::string::npos) {
-    // an empty file or a torn header: nothing was finished
-    log.needs_rewrite = true;
-    return log;
-  }
-  if (text.compare(0, first_end, header) != 0) {
-    throw Error(path + ": this folder holds runs of another study (" + text.substr(0, std::min<std::size_t>(first_end, 80)) +
-                "); use another --out or delete the folder");
-  }
-  const std::size_t nv = plan.meta.variants.size();
-  std::size_t pos = first_end + 1;
-  std::vector<bool> seen(plan.meta.jobs(), false);
-  int line_no = 1;
-  while (pos < text.size()) {
-    ++line_no;
-    const std::size_t end = text.find('\n', pos);
-    if (end == std::string::npos) {
-      // the torn last line of a killed run
-      ++log.dropped;
-      log.needs_rewrite = true;
-      break;
-    }
-    const std::string_view line(text.data() + pos, end - pos);
-    pos = end + 1;
-    const std::size_t comma = line.rfind(',');
-    bool ok = comma != std::string_view::npos && line.size() - comma - 1 == 16 &&
-              hex64(fnv1a(line.substr(0, comma))) == line.substr(comma + 1);
-    if (ok) {
-      try {
-        RunRow r = parse_row(plan.meta, line.substr(0, comma), path + ":" + std::to_string(line_no));
-        const PlannedScenario& s = plan.scenarios[r.job / nv];
-        ok = r.family == s.family && r.tasks == s.tasks && r.robots == s.robots && r.index == s.index &&
-             r.scenario_seed == s.seed && !seen[r.job];
-        if (ok) {
-          seen[r.job] = true;
-          log.lines.emplace_back(line.substr(0, comma));
-          log.rows.push_back(std::move(r));
-        }
-      } catch (const Error&) {
-        ok = false;
-      }
-    }
-    if (!ok) {
-      ++log.dropped;
-      log.needs_rewrite = true;
-    }
-  }
-  return log;
 }
 
 void print_progress(std::size_t done, std::size_t total, std::size_t ran, double secs, bool final_line) {
@@ -159,7 +87,7 @@ Scenario make_scenario(const BenchPlan& plan, const PlannedScenario& entry, cons
   return generate_scenario_from_seed(key, entry.seed, data);
 }
 
-std::uint64_t run_seed(const PlannedScenario& entry) { return derive_seed(entry.seed, {kRunStream}); }
+std::uint64_t run_seed(const PlannedScenario& entry) { return derive_seed(entry.seed, {seed_streams::kRun}); }
 
 void HarnessOptions::validate() const {
   if (threads < 0) throw Error("--threads must be >= 0 (0: one per core), got " + std::to_string(threads));
@@ -196,20 +124,31 @@ HarnessReport run_bench(const BenchPlan& plan, const CapabilityData& data, const
     ~LockGuard() { ::close(fd); }  // closing releases the lock
   } lock_guard{lock_fd};
 
-  // what is done already: the log of an earlier, interrupted run of the same plan
-  LogContents log = read_log(plan, log_path);
-  const std::string header = std::string(kLogMagic) + meta.fingerprint + "\n";
-  if (!log.exists || log.needs_rewrite) {
-    std::string text = header;
-    for (const std::string& l : log.lines) text += log_line(l);
-    write_file_atomically(log_path, text);
-  }
-  const int fd = ::open(log_path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
-  if (fd < 0) throw Error(log_path + ": cannot open for appending: " + std::strerror(errno));
+  // what is done already: the log of an earlier, interrupted run of the same plan; a torn or
+  // corrupt line, a row of another scenario or a second row of a job is dropped (its job is
+  // run again)
+  std::vector<std::optional<RunRow>> slots(meta.jobs());
+  const auto keep_row = [&](std::string_view text, int line_no) {
+    try {
+      RunRow r = parse_row(meta, text, log_path + ":" + std::to_string(line_no));
+      const PlannedScenario& s = plan.scenarios[r.job / nv];
+      if (r.family != s.family || r.tasks != s.tasks || r.robots != s.robots || r.index != s.index ||
+          r.scenario_seed != s.seed || slots[r.job]) {
+        return false;
+      }
+      slots[r.job] = std::move(r);
+      return true;
+    } catch (const Error&) {
+      return false;
+    }
+  };
+  const auto other_study = [&](std::string_view first_line) {
+    return log_path + ": this folder holds runs of another study (" + std::string(first_line.substr(0, 80)) +
+           "); use another --out or delete the folder";
+  };
+  ResultsLog log(log_path, kLogMagic + meta.fingerprint, ResultsLog::BadLine::Drop, keep_row, other_study);
 
   // the shard's jobs: slots indexed by job, filled from the log or by running
-  std::vector<std::optional<RunRow>> slots(meta.jobs());
-  for (RunRow& r : log.rows) slots[r.job] = std::move(r);
   struct Group {
     std::size_t scenario;
     std::vector<std::size_t> variants;  // not done yet
@@ -226,7 +165,7 @@ HarnessReport run_bench(const BenchPlan& plan, const CapabilityData& data, const
     }
     if (!g.variants.empty()) groups.push_back(std::move(g));
   }
-  report.dropped_lines = log.dropped;
+  report.dropped_lines = log.dropped();
   // the largest scenarios first, so no long run is left alone at the end
   std::stable_sort(groups.begin(), groups.end(), [&](const Group& a, const Group& b) {
     const PlannedScenario& x = plan.scenarios[a.scenario];
@@ -248,7 +187,7 @@ HarnessReport run_bench(const BenchPlan& plan, const CapabilityData& data, const
       cv.wait_for(lock, std::chrono::milliseconds(250));
       if (show) print_progress(report.resumed + ran.load(), report.jobs, ran.load(), seconds_since(t_run), false);
       if (seconds_since(last_sync) >= options.sync_seconds) {
-        ::fdatasync(fd);
+        log.sync();
         last_sync = Clock::now();
       }
     }
@@ -260,42 +199,30 @@ HarnessReport run_bench(const BenchPlan& plan, const CapabilityData& data, const
     }
     cv.notify_all();
     monitor.join();
-    ::fdatasync(fd);
+    log.sync();
   };
 
   // the parallel part: workers take the next scenario group until none is left
   try {
-    std::atomic<std::size_t> next{0};
-    std::atomic<bool> failed{false};
-    run_workers(options.threads, [&](int /*worker*/) {
-      while (!failed.load(std::memory_order_relaxed)) {
-        const std::size_t gi = next.fetch_add(1);
-        if (gi >= groups.size()) break;
-        const Group& g = groups[gi];
-        const PlannedScenario& entry = plan.scenarios[g.scenario];
-        try {
-          const Scenario scenario = make_scenario(plan, entry, data);
-          const std::uint64_t seed = run_seed(entry);
-          for (std::size_t v : g.variants) {
-            RunRow row{g.scenario * nv + v, entry.family, entry.tasks, entry.robots, entry.index, entry.seed, v,
-                       runner(scenario, v, seed)};
-            if (row.values.size() != nm) {
-              throw Error("bench " + meta.suite + ": the runner gave " + std::to_string(row.values.size()) +
-                          " values for " + std::to_string(nm) + " metric columns");
-            }
-            write_all(fd, log_line(format_row(meta, row)), log_path);
-            slots[row.job] = std::move(row);
-            ran.fetch_add(1, std::memory_order_relaxed);
-          }
-        } catch (...) {
-          failed = true;
-          throw;
+    parallel_for(groups.size(), options.threads, [&](std::size_t gi) {
+      const Group& g = groups[gi];
+      const PlannedScenario& entry = plan.scenarios[g.scenario];
+      const Scenario scenario = make_scenario(plan, entry, data);
+      const std::uint64_t seed = run_seed(entry);
+      for (std::size_t v : g.variants) {
+        RunRow row{g.scenario * nv + v, entry.family, entry.tasks, entry.robots, entry.index, entry.seed, v,
+                   runner(scenario, v, seed)};
+        if (row.values.size() != nm) {
+          throw Error("bench " + meta.suite + ": the runner gave " + std::to_string(row.values.size()) +
+                      " values for " + std::to_string(nm) + " metric columns");
         }
+        log.append(format_row(meta, row));
+        slots[row.job] = std::move(row);
+        ran.fetch_add(1, std::memory_order_relaxed);
       }
     });
   } catch (...) {
     finish_monitor();
-    ::close(fd);
     if (show) std::fputc('\n', stderr);
     throw;
   }
@@ -303,7 +230,7 @@ HarnessReport run_bench(const BenchPlan& plan, const CapabilityData& data, const
   report.run_seconds = seconds_since(t_run);
   report.ran = ran.load();
   if (show) print_progress(report.resumed + report.ran, report.jobs, report.ran, report.run_seconds, true);
-  if (::close(fd) != 0) throw Error(log_path + ": cannot close: " + std::strerror(errno));
+  log.close();
 
   // the outputs, from the shard's rows in job order
   std::vector<RunRow> rows;

@@ -1,4 +1,4 @@
-#include "sim/bench_results.h"
+#include "benchmarks/bench_results.h"
 
 #include <algorithm>
 #include <charconv>
@@ -132,20 +132,6 @@ Shard parse_shard(std::string_view text) {
 std::string to_string(const Shard& shard) { return std::to_string(shard.index) + "/" + std::to_string(shard.count); }
 
 // ---- hashing ----
-
-std::uint64_t fnv1a(std::string_view text, std::uint64_t hash) {
-  for (unsigned char c : text) {
-    hash ^= c;
-    hash *= 0x100000001b3ULL;
-  }
-  return hash;
-}
-
-std::string hex64(std::uint64_t v) {
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
-  return buf;
-}
 
 // ---- the description ----
 

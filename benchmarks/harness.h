@@ -1,6 +1,6 @@
 // The benchmark harness: runs every (scenario, variant) job of a study in parallel with
 // oneTBB, never loses finished work, resumes where it stopped, and writes the outputs of
-// sim/bench_results.h.
+// benchmarks/bench_results.h.
 //
 //   dta::BenchPlan plan = ...;            // families, variants, metric columns, scenarios
 //   dta::seal_plan(plan);                 // fingerprint
@@ -24,7 +24,7 @@
 #include "model/capability_data.h"
 #include "model/generator.h"
 #include "model/scenario.h"
-#include "sim/bench_results.h"
+#include "benchmarks/bench_results.h"
 
 namespace dta {
 

@@ -19,6 +19,8 @@
 #include <utility>
 #include <vector>
 
+#include "model/hash.h"  // fnv1a, hex64: fingerprints and row checksums
+
 namespace dta {
 
 // A deterministic slice of a study: scenarios whose number is index modulo count.
@@ -102,9 +104,5 @@ void write_outputs(const std::string& dir, const BenchOutputs& outputs);
 // are of the same study, that no job appears twice with different values and that together
 // they cover every job, and returns the outputs one process would have written.
 BenchOutputs merge_results(const std::vector<std::string>& dirs);
-
-// 64-bit FNV-1a, for fingerprints and row checksums
-std::uint64_t fnv1a(std::string_view text, std::uint64_t hash = 0xcbf29ce484222325ULL);
-std::string hex64(std::uint64_t v);
 
 }  // namespace dta
