@@ -1,10 +1,12 @@
 # benchmarks: the study layer. The study's experiments as named suites (data), the resumable
-# parallel harness and its result files; and Google Benchmark
-# programs.
+# parallel harness and its result files, the runners of `dta gap` and `dta hardness`; and Google
+# Benchmark programs.
 add_library(dta_benchmarks
   suites.cc
   bench_results.cc
   harness.cc
+  gap_runner.cc
+  hardness_runner.cc
 )
 target_include_directories(dta_benchmarks PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dta_benchmarks PUBLIC dta_sim PRIVATE nlohmann_json::nlohmann_json dta_build_flags)
@@ -19,4 +21,9 @@ if(DTA_BUILD_TESTS)
   dta_add_test(benchmarks_test SOURCES suites_test.cc LIBS dta_benchmarks)
   dta_add_test(harness_test SOURCES harness_test.cc LIBS dta_benchmarks nlohmann_json::nlohmann_json
     LABELS threaded)  # the harness on 2 threads
+  # the bound chain against the simulator on thousands of generated scenarios (tests/oracle/),
+  # each run's value counted as the gap study counts it
+  dta_add_test(oracle_gap_property_test
+    SOURCES ${PROJECT_SOURCE_DIR}/tests/oracle/gap_property_test.cc
+    LIBS dta_benchmarks)
 endif()

@@ -19,10 +19,3 @@ if(DTA_BUILD_TESTS)
     SOURCES firstfit_test.cc models_test.cc oracles_test.cc gap_study_test.cc
     LIBS dta_oracle nlohmann_json::nlohmann_json)
 endif()
-
-# the bound chain against the simulator on thousands of generated scenarios (tests/oracle/)
-if(DTA_BUILD_TESTS)
-  dta_add_test(oracle_gap_property_test
-    SOURCES ${PROJECT_SOURCE_DIR}/tests/oracle/gap_property_test.cc
-    LIBS dta_oracle dta_sim)
-endif()

@@ -4,6 +4,7 @@
 //   star model. A failure here means a bound that does not bound the simulator: fix the model.
 #include <gtest/gtest.h>
 
+#include "benchmarks/gap_runner.h"
 #include "model/capability_data.h"
 #include "model/generator.h"
 #include "oracle/bounds.h"
@@ -17,14 +18,6 @@ namespace {
 const CapabilityData& data() {
   static const CapabilityData d = CapabilityData::load(DTA_DATA_DIR);
   return d;
-}
-
-std::int64_t completed_value(const RunResult& r, ProfitKind profit) {
-  std::int64_t v = 0;
-  for (const TaskRecord& t : r.tasks) {
-    if (t.completion_cycle) v += task_profit(profit, t.priority);
-  }
-  return v;
 }
 
 TEST(GapProperty, BoundChainHoldsOnGeneratedScenarios) {
@@ -70,12 +63,12 @@ TEST(GapProperty, BoundChainHoldsOnGeneratedScenarios) {
     }
     // every allocator, and KS with every oracle that applies
     for (AllocatorKind a : {AllocatorKind::Utility, AllocatorKind::Random, AllocatorKind::ContractNet}) {
-      ASSERT_LE(completed_value(run(s, data(), a, sim, 5), bo.oracle.model.profit), top) << where << " " << to_string(a);
+      ASSERT_LE(completed_profit(run(s, data(), a, sim, 5), bo.oracle.model.profit), top) << where << " " << to_string(a);
     }
     for (OracleKind o : {OracleKind::FirstFit, OracleKind::Exact, OracleKind::Route}) {
       if (o == OracleKind::Route && !b.route) continue;
       const OracleResult plan = make_oracle_plan(o, s, utility, bo.oracle);
-      const std::int64_t v = completed_value(run_with_plan(s, data(), plan.plan, sim, 5), bo.oracle.model.profit);
+      const std::int64_t v = completed_profit(run_with_plan(s, data(), plan.plan, sim, 5), bo.oracle.model.profit);
       ASSERT_LE(v, top) << where << " ks-" << to_string(o);
       // KS completes at most what its plan holds
       ASSERT_LE(v, plan.objective) << where << " ks-" << to_string(o);

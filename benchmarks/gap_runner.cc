@@ -1,0 +1,173 @@
+#include "benchmarks/gap_runner.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+
+#include "model/error.h"
+#include "model/file_io.h"
+#include "model/random.h"
+#include "model/seed_streams.h"
+#include "oracle/oracles.h"
+#include "sim/parallel.h"
+
+namespace dta {
+
+namespace {
+
+// one scenario of the study, before it is run
+struct GapJob {
+  GapRow row;
+  std::string file;  // empty: generate
+  ScenarioKey key;
+  std::uint64_t seed = 0;
+};
+
+// the study's scenarios in output order: the files as given, or the generator's keys
+std::vector<GapJob> gap_jobs(const GapStudySpec& spec) {
+  std::vector<GapJob> jobs;
+  if (!spec.files.empty()) {
+    if (spec.generate) throw Error("gap: give scenario files or --family, not both");
+    for (std::size_t i = 0; i < spec.files.size(); ++i) {
+      GapJob j;
+      j.file = spec.files[i];
+      j.row.name = std::filesystem::path(j.file).filename().string();
+      j.row.family = "file";
+      j.row.index = static_cast<int>(i);
+      jobs.push_back(j);
+    }
+    return jobs;
+  }
+  if (!spec.generate) throw Error("gap: give scenario files or --family F (BOMB, ANY, MULTI, ...)");
+  const GeneratorOptions& g = *spec.generate;
+  g.validate();
+  for (const ScenarioKey& k : scenario_keys(g)) {
+    GapJob j;
+    j.key = k;
+    j.seed = scenario_seed(k, g.seed);
+    j.row.name = scenario_file_name(k, g.seed);
+    j.row.family = g.family.name();
+    j.row.tasks = k.tasks;
+    j.row.robots = k.robots;
+    j.row.index = k.index;
+    j.row.central = g.family.central;
+    jobs.push_back(j);
+  }
+  return jobs;
+}
+
+}  // namespace
+
+std::int64_t completed_profit(const RunResult& r, ProfitKind profit) {
+  std::int64_t v = 0;
+  for (const TaskRecord& t : r.tasks) {
+    if (t.completion_cycle) v += task_profit(profit, t.priority);
+  }
+  return v;
+}
+
+AllocatorColumn parse_column(const std::string& name) {
+  if (name.rfind("ks-", 0) == 0) return {AllocatorKind::Knapsack, parse_oracle(name.substr(3))};
+  const AllocatorKind k = parse_allocator(name);
+  if (k == AllocatorKind::Knapsack) return {k, OracleKind::FirstFit};
+  return {k, std::nullopt};
+}
+
+GapStudy run_gap_study(const GapStudySpec& spec, const CapabilityData& data) {
+  const UtilityFunction utility(UtilityParams{}, data);
+  const BoundOptions& bo = spec.bounds;
+  spec.sim.validate();
+
+  GapStudy study;
+  study.profit = bo.oracle.model.profit;
+  study.allocators = spec.allocators;
+  if (study.allocators.empty()) throw Error("gap: --allocators is empty");
+  std::vector<AllocatorColumn> columns;
+  for (const std::string& n : study.allocators) columns.push_back(parse_column(n));
+
+  std::vector<GapJob> jobs = gap_jobs(spec);
+  // every row is a function of its job alone, so the thread count does not change the study
+  parallel_for(jobs.size(), spec.threads, [&](std::size_t i) {
+    GapJob& job = jobs[i];
+    const Scenario s = job.file.empty() ? generate_scenario_from_seed(job.key, job.seed, data) : read_scenario_file(job.file);
+    GapRow& row = job.row;
+    if (!job.file.empty()) {
+      row.tasks = static_cast<int>(s.tasks().size());
+      row.robots = static_cast<int>(s.robots().size());
+    }
+    for (const Task& t : s.tasks()) row.total += task_profit(study.profit, t.priority);
+    row.bounds = compute_bounds(s, utility, bo);
+    const std::uint64_t run_seed = derive_seed(job.seed, {seed_streams::kGap});
+    for (const AllocatorColumn& c : columns) {
+      if (c.kind == AllocatorKind::Knapsack && c.oracle == OracleKind::Route &&
+          !route_oracle_applies(s, bo.oracle.route)) {
+        row.achieved.push_back(std::nullopt);
+        continue;
+      }
+      RunResult r;
+      if (c.kind == AllocatorKind::Knapsack) {
+        const OracleResult plan = make_oracle_plan(*c.oracle, s, utility, bo.oracle);
+        if (*c.oracle == OracleKind::Exact) row.exact_proven = plan.status == solvers::SolveStatus::Optimal;
+        r = run_with_plan(s, data, plan.plan, spec.sim, run_seed);
+      } else {
+        r = run(s, data, c.kind, spec.sim, run_seed);
+      }
+      row.achieved.push_back(completed_profit(r, study.profit));
+    }
+  });
+  for (GapJob& j : jobs) study.rows.push_back(std::move(j.row));
+  return study;
+}
+
+void check_gap_chain(const GapStudy& study) {
+  for (const GapRow& r : study.rows) {
+    const std::int64_t b = r.bounds.best();
+    for (std::size_t a = 0; a < r.achieved.size(); ++a) {
+      if (r.achieved[a] && *r.achieved[a] > b) {
+        throw Error("gap: " + r.name + ": " + study.allocators[a] + " completed " + std::to_string(*r.achieved[a]) +
+                    ", above the bound " + std::to_string(b) + " (" + r.bounds.best_name() + ")");
+      }
+    }
+  }
+}
+
+void write_gap_outputs(const GapStudy& study, const std::string& out) {
+  if (out.empty()) return;
+  make_output_folder(out);
+  const std::filesystem::path dir(out);
+  write_file_atomically((dir / "gap.csv").string(), gap_csv(study));
+  write_file_atomically((dir / "gap.json").string(), gap_json(study));
+  write_file_atomically((dir / "gap.md").string(), gap_markdown(study));
+}
+
+void run_online_study(const GapStudySpec& spec, const CapabilityData& data, std::ostream& table,
+                      const std::string& out) {
+  // the same sets with robots placed at random and at the centre
+  GapStudy all;
+  for (bool central : {false, true}) {
+    GapStudySpec s = spec;
+    if (s.generate) s.generate->family.central = central;
+    GapStudy part = run_gap_study(s, data);
+    check_gap_chain(part);
+    all.allocators = part.allocators;
+    all.profit = part.profit;
+    for (GapRow& row : part.rows) all.rows.push_back(std::move(row));
+  }
+  std::vector<std::string> keys;
+  for (const GapRow& row : all.rows) {
+    char k[64];
+    std::snprintf(k, sizeof k, "%s, %6.2f tasks/robot", row.central ? "central" : "random",
+                  static_cast<double>(row.tasks) / row.robots);
+    keys.push_back(k);
+  }
+  std::vector<GapGroup> groups = gaps_by(all, keys);
+  std::stable_sort(groups.begin(), groups.end(), [](const GapGroup& x, const GapGroup& y) { return x.family < y.family; });
+  table << "Mean gap against the best bound by start and tasks per robot (profit " << to_string(all.profit) << ")\n\n"
+        << gap_table(all, groups, "start, load");
+  if (!out.empty()) {
+    make_output_folder(out);
+    write_file_atomically((std::filesystem::path(out) / "online.csv").string(), gap_csv(all));
+  }
+}
+
+}  // namespace dta

@@ -1,0 +1,67 @@
+// The runs of `dta gap` and `dta hardness online`: every scenario of a study (files, or a
+// generated set) is bounded (oracle/bounds.h) and run with each allocator column, in parallel,
+// and the rows are aggregated and written by oracle/gap_study.h (docs/model.md#upper-bounds).
+//
+//   dta::GapStudySpec spec;                  // scenarios, columns, bound and run options
+//   spec.files = {"a.txt", "b.txt"};
+//   dta::GapStudy study = dta::run_gap_study(spec, data);
+//   dta::check_gap_chain(study);             // every achieved value under its bound
+//   dta::write_gap_outputs(study, "out");    // gap.csv, gap.json, gap.md
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "model/capability_data.h"
+#include "model/generator.h"
+#include "oracle/bounds.h"
+#include "oracle/gap_study.h"
+#include "sim/allocator.h"
+#include "sim/run.h"
+
+namespace dta {
+
+// What a gap study runs.
+struct GapStudySpec {
+  std::vector<std::string> files;  // scenario files; empty: the generated scenarios of `generate`
+  std::optional<GeneratorOptions> generate;  // family, counts, scenarios per set, base seed
+  std::vector<std::string> allocators;       // columns: dta run's allocators, ks-firstfit, ks-exact, ks-route
+  BoundOptions bounds;                       // the bounds and the oracles of the ks- columns
+  SimOptions sim;                            // endurance and horizon of the runs
+  int threads = 0;                           // worker threads; 0: one per core
+};
+
+// the columns an allocator name stands for
+struct AllocatorColumn {
+  AllocatorKind kind = AllocatorKind::Utility;
+  std::optional<OracleKind> oracle;
+};
+// "ks-exact" -> KS planned by the exact oracle; "ks" -> KS with firstfit; else dta run's names
+AllocatorColumn parse_column(const std::string& name);
+
+// The profit (oracle/models.h units) of the tasks a run completed: what a gap study's column
+// achieved on a scenario.
+std::int64_t completed_profit(const RunResult& run, ProfitKind profit);
+
+// Bounds and runs every scenario with every column, rows in scenario order whatever the
+// thread count; the runs of a scenario share the seed derive_seed(scenario seed,
+// {seed_streams::kGap}). Throws dta::Error on a bad spec or scenario.
+GapStudy run_gap_study(const GapStudySpec& spec, const CapabilityData& data);
+
+// The chain every row must satisfy (achieved <= best bound); a violation is a bug worth
+// stopping for: throws dta::Error naming the scenario, the column and the bound.
+void check_gap_chain(const GapStudy& study);
+
+// gap.csv, gap.json and gap.md into `out` (made if missing), each atomically; nothing if empty
+void write_gap_outputs(const GapStudy& study, const std::string& out);
+
+// `dta hardness online`: the gap study of `spec` (its generated sets) with the robots placed
+// at random and at the centre, grouped by start and tasks per robot; prints the table to
+// `table` and writes online.csv (every row) into `out` unless it is empty.
+void run_online_study(const GapStudySpec& spec, const CapabilityData& data, std::ostream& table,
+                      const std::string& out);
+
+}  // namespace dta
