@@ -1,21 +1,18 @@
 // `dta run`, `dta verify`, `dta utility`: the simulator from the command line (docs/model.md#simulation, #metrics, #verification-scenarios).
-#include <algorithm>
 #include <cstdio>
-#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "app/allocator_flags.h"
 #include "app/cli_util.h"
 #include "app/commands.h"
+#include "benchmarks/run_batch.h"
 #include "model/capability_data.h"
 #include "model/config.h"
 #include "model/error.h"
@@ -29,13 +26,12 @@ namespace dta::app {
 
 namespace {
 
-
+// "%.12g": the numbers of the utility table
 std::string num(double v) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.12g", v);
   return buf;
 }
-std::string num(const std::optional<double>& v) { return v ? num(*v) : std::string(); }
 
 std::string read_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -137,181 +133,33 @@ struct RunFlags {
   SimFlags sim;
 };
 
-// collects the event log of every run as CSV rows
-class CsvTrace final : public TraceSink {
- public:
-  void start(const std::string& scenario, AllocatorKind allocator) {
-    scenario_ = scenario;
-    allocator_ = std::string(to_string(allocator));
-  }
-  void on_event(const TraceEvent& e) override {
-    text_ += scenario_ + "," + allocator_ + "," + std::to_string(e.cycle) + "," + std::string(to_string(e.kind)) + "," +
-             (e.robot ? std::to_string(e.robot->value) : "") + "," + (e.task ? std::to_string(e.task->value) : "") + "," +
-             num(e.position.x) + "," + num(e.position.y) + "\n";
-  }
-  const std::string& rows() const { return text_; }
-
- private:
-  std::string scenario_, allocator_, text_;
-};
-
-std::string csv_header() {
-  std::string h =
-      "scenario,allocator,seed,tasks_total,tasks_completed,pct_complete,reactivity,distance_per_task,"
-      "fleet_distance_per_task,utility_achieved,fairness,messages,messages_dropped,cycles_run";
-  for (int t = 0; t < kMessageTypeCount; ++t) h += ",msg_" + std::string(to_string(static_cast<MessageType>(t)));
-  return h + ",messages_out_of_range\n";
-}
-
-std::string csv_quote(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
-
-std::string csv_row(const std::string& scenario, AllocatorKind k, std::uint64_t seed, const Metrics& m) {
-  std::string row = csv_quote(scenario) + "," + std::string(to_string(k)) + "," + std::to_string(seed) + "," +
-                    std::to_string(m.tasks_total) + "," + std::to_string(m.tasks_completed) + "," +
-                    num(m.pct_complete) + "," + num(m.reactivity) + "," + num(m.distance_per_task) + "," +
-                    num(m.fleet_distance_per_task) + "," + num(m.utility_achieved) + "," + num(m.fairness) + "," +
-                    std::to_string(m.messages) + "," + std::to_string(m.messages_dropped) + "," +
-                    std::to_string(m.cycles_run);
-  for (std::int64_t c : m.messages_by_type) row += "," + std::to_string(c);
-  return row + "," + std::to_string(m.messages_out_of_range) + "\n";
-}
-
-nlohmann::json opt_json(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); }
-template <typename T>
-nlohmann::json opt_int(const std::optional<T>& v) {
-  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
-}
-
-nlohmann::json run_json(const std::string& scenario, AllocatorKind k, std::uint64_t seed, const RunResult& r) {
-  const Metrics& m = r.metrics;
-  nlohmann::json j;
-  j["scenario"] = scenario;
-  j["allocator"] = std::string(to_string(k));
-  j["seed"] = seed;
-  j["tasks_total"] = m.tasks_total;
-  j["tasks_completed"] = m.tasks_completed;
-  j["pct_complete"] = m.pct_complete;
-  j["reactivity"] = opt_json(m.reactivity);
-  j["distance_per_task"] = opt_json(m.distance_per_task);
-  j["fleet_distance_per_task"] = opt_json(m.fleet_distance_per_task);
-  j["utility_achieved"] = opt_json(m.utility_achieved);
-  j["fairness"] = m.fairness;
-  j["messages"] = m.messages;
-  j["messages_dropped"] = m.messages_dropped;
-  j["messages_out_of_range"] = m.messages_out_of_range;
-  j["cycles_run"] = m.cycles_run;
-  nlohmann::json by_type = nlohmann::json::object();
-  for (int t = 0; t < kMessageTypeCount; ++t) {
-    by_type[std::string(to_string(static_cast<MessageType>(t)))] = m.messages_by_type[static_cast<std::size_t>(t)];
-  }
-  j["messages_by_type"] = by_type;
-  nlohmann::json tasks = nlohmann::json::array();
-  for (const TaskRecord& t : r.tasks) {
-    tasks.push_back({{"id", t.id.value},
-                     {"priority", t.priority},
-                     {"appear_time", t.appear_time},
-                     {"appear_cycle", opt_int(t.appear_cycle)},
-                     {"start_cycle", opt_int(t.start_cycle)},
-                     {"completion_cycle", opt_int(t.completion_cycle)},
-                     {"completed_by", t.completed_by ? nlohmann::json(t.completed_by->value) : nlohmann::json(nullptr)},
-                     {"distance", t.distance}});
-  }
-  j["tasks"] = tasks;
-  nlohmann::json robots = nlohmann::json::array();
-  for (const RobotRecord& rr : r.robots) {
-    robots.push_back({{"id", rr.id.value},
-                      {"entered", rr.entered},
-                      {"distance_moved", rr.distance_moved},
-                      {"energy_left", rr.energy_left},
-                      {"tasks_completed", rr.tasks_completed},
-                      {"failed", rr.failed}});
-  }
-  j["robots"] = robots;
-  return j;
-}
-
 void do_run(const RunFlags& f, const GlobalOptions& global) {
   if (f.format != "csv" && f.format != "json") throw Error("--format must be csv or json, not '" + f.format + "'");
   const Setup setup = make_setup(f.sim);
-  std::vector<std::string> files = f.scenarios.empty() ? setup.scenarios_from_config : f.scenarios;
-  if (files.empty()) throw Error("no scenario: name scenario files, or a --config with ScenarioFileName.N keys");
-  std::vector<AllocatorKind> kinds;
+  RunBatchSpec spec;
+  spec.files = f.scenarios.empty() ? setup.scenarios_from_config : f.scenarios;
+  if (spec.files.empty()) throw Error("no scenario: name scenario files, or a --config with ScenarioFileName.N keys");
   if (!f.allocators.empty()) {
-    kinds = parse_allocator_list(f.allocators);
+    spec.allocators = parse_allocator_list(f.allocators);
   } else if (!setup.allocators_from_config.empty()) {
-    for (const std::string& a : setup.allocators_from_config) kinds.push_back(parse_allocator(a));
+    for (const std::string& a : setup.allocators_from_config) spec.allocators.push_back(parse_allocator(a));
   } else {
-    kinds.assign(kAllAllocators.begin(), kAllAllocators.end());
+    spec.allocators.assign(kAllAllocators.begin(), kAllAllocators.end());
   }
   const CapabilityData data = load_data(global);
-
-  // every (scenario, allocator) pair is one job; jobs run on --threads workers, results are
-  // written in job order whatever the thread count
-  std::vector<Scenario> scenarios;
-  for (const std::string& file : files) scenarios.push_back(read_scenario_file(file, setup.area));
-  struct Job {
-    std::size_t scenario;
-    AllocatorKind allocator;
-    RunResult result;
-    CsvTrace trace;
-  };
-  std::vector<Job> jobs;
-  for (std::size_t i = 0; i < scenarios.size(); ++i) {
-    for (AllocatorKind k : kinds) jobs.push_back(Job{i, k, {}, {}});
-  }
-  const bool tracing = !f.trace.empty();
-  auto work = [&](std::size_t first, std::size_t stride) {
-    for (std::size_t j = first; j < jobs.size(); j += stride) {
-      Job& job = jobs[j];
-      job.trace.start(files[job.scenario], job.allocator);
-      job.result = run(scenarios[job.scenario], data, job.allocator, setup.options, f.seed, tracing ? &job.trace : nullptr);
-    }
-  };
-  const std::size_t threads = std::max<std::size_t>(1, std::min<std::size_t>(static_cast<std::size_t>(f.threads), jobs.size()));
-  if (threads == 1) {
-    work(0, 1);
-  } else {
-    // a run throws only on bad options, checked above; keep the first error anyway
-    std::vector<std::thread> pool;
-    std::vector<std::exception_ptr> errors(threads);
-    for (std::size_t t = 0; t < threads; ++t) {
-      pool.emplace_back([&, t] {
-        try {
-          work(t, threads);
-        } catch (...) {
-          errors[t] = std::current_exception();
-        }
-      });
-    }
-    for (std::thread& th : pool) th.join();
-    for (const std::exception_ptr& e : errors) {
-      if (e) std::rethrow_exception(e);
-    }
-  }
-
-  std::string csv = csv_header();
-  nlohmann::json json = nlohmann::json::array();
-  std::string trace_text = "scenario,allocator,cycle,event,robot,task,x,y\n";
-  for (const Job& job : jobs) {
-    if (f.format == "csv") {
-      csv += csv_row(files[job.scenario], job.allocator, f.seed, job.result.metrics);
-    } else {
-      json.push_back(run_json(files[job.scenario], job.allocator, f.seed, job.result));
-    }
-    if (tracing) trace_text += job.trace.rows();
-  }
-  const std::string text = f.format == "csv" ? csv : json.dump(2) + "\n";
+  spec.area = setup.area;
+  spec.options = setup.options;
+  spec.seed = f.seed;
+  spec.threads = f.threads;
+  spec.json = f.format == "json";
+  spec.trace = !f.trace.empty();
+  const RunBatchOutput out = run_batch(spec, data);
   if (f.out.empty()) {
-    std::cout << text;
+    std::cout << out.results;
   } else {
-    write_atomically(f.out, text);
+    write_atomically(f.out, out.results);
   }
-  if (tracing) write_atomically(f.trace, trace_text);
+  if (spec.trace) write_atomically(f.trace, out.trace);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -1,12 +1,13 @@
 # benchmarks: the study layer. The study's experiments as named suites (data), the resumable
-# parallel harness and its result files, the runners of `dta gap` and `dta hardness`; and Google
-# Benchmark programs.
+# parallel harness and its result files, the runners of `dta gap`, `dta hardness` and `dta run`
+# over many files; and Google Benchmark programs.
 add_library(dta_benchmarks
   suites.cc
   bench_results.cc
   harness.cc
   gap_runner.cc
   hardness_runner.cc
+  run_batch.cc
 )
 target_include_directories(dta_benchmarks PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dta_benchmarks PUBLIC dta_sim PRIVATE nlohmann_json::nlohmann_json dta_build_flags)

@@ -1,0 +1,40 @@
+// `dta run` over many scenario files: every (scenario, allocator) pair is one run, the runs go
+// over sim/parallel.h's workers, and the results come back in job order (scenarios as given,
+// then allocators as given) whatever the thread count, as CSV rows or JSON objects
+// (docs/model.md#metrics), with the event log of every run if asked.
+//
+//   dta::RunBatchSpec spec{.files = {"a.txt"}, .allocators = {dta::AllocatorKind::Utility}};
+//   dta::RunBatchOutput out = dta::run_batch(spec, data);   // out.results: the CSV text
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "model/capability_data.h"
+#include "model/geometry.h"
+#include "sim/allocator.h"
+#include "sim/run.h"
+
+namespace dta {
+
+struct RunBatchSpec {
+  std::vector<std::string> files;          // scenario files, in output order
+  Area area;                               // area of files without an `area` command
+  std::vector<AllocatorKind> allocators;   // in output order
+  SimOptions options;                      // the simulator's options for every run
+  std::uint64_t seed = 1;                  // every run's seed (RS streams, message loss)
+  int threads = 1;                         // runs at once, >= 1
+  bool json = false;                       // JSON array (with tasks and robots) instead of CSV
+  bool trace = false;                      // also collect the event log of every run
+};
+
+struct RunBatchOutput {
+  std::string results;  // the CSV (header and one row per run) or the JSON text
+  std::string trace;    // scenario,allocator,cycle,event,robot,task,x,y rows (empty unless traced)
+};
+
+// Reads the files and runs every pair; throws dta::Error on a bad file or options.
+RunBatchOutput run_batch(const RunBatchSpec& spec, const CapabilityData& data);
+
+}  // namespace dta
