@@ -1,15 +1,9 @@
 #include "tuning/tuner.h"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <atomic>
-#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -21,6 +15,7 @@
 #include "model/file_io.h"
 #include "model/random.h"
 #include "model/hash.h"
+#include "model/results_log.h"
 #include "sim/parallel.h"
 
 namespace dta {
@@ -210,14 +205,10 @@ SimPoolEvaluator::SimPoolEvaluator(const CapabilityData& data, SimOptions base, 
 std::vector<std::optional<double>> SimPoolEvaluator::scores(const TunedSetting& setting,
                                                             const std::vector<PoolEntry>& pool) {
   std::vector<std::optional<double>> out(pool.size());
-  // workers take the next scenario until none is left; every result lands at its own index,
-  // so the number of threads does not change it
-  std::atomic<std::size_t> next{0};
-  run_workers(threads_, [&](int /*worker*/) {
-    for (std::size_t i; (i = next.fetch_add(1)) < pool.size();) {
-      const Scenario s = generate_scenario_from_seed(pool[i].key, pool[i].scenario_seed, *data_);
-      out[i] = evaluate_one(s, *data_, base_, allocator_, setting, objective_, pool[i].run_seed);
-    }
+  // every result lands at its own index, so the number of threads does not change it
+  parallel_for(pool.size(), threads_, [&](std::size_t i) {
+    const Scenario s = generate_scenario_from_seed(pool[i].key, pool[i].scenario_seed, *data_);
+    out[i] = evaluate_one(s, *data_, base_, allocator_, setting, objective_, pool[i].run_seed);
   });
   return out;
 }
@@ -298,25 +289,17 @@ std::vector<std::string> split_csv(const std::string& line) {
   return out;
 }
 
-// The append-only evaluation log. Row k answers the k-th evaluation of a replayed run; its
-// key (phase, label, variables, setting) must match what the search asks for.
+// The evaluation log (model/results_log.h, cut at the first bad line). Row k answers the k-th
+// evaluation of a replayed run; its key (phase, label, variables, setting) must match what the
+// search asks for.
 class EvaluationLog {
  public:
-  EvaluationLog(std::string path, const std::vector<std::string>& variable_names)
-      : path_(std::move(path)), nvars_(variable_names.size()) {
-    header_ = "eval,phase,label";
-    for (const auto& n : variable_names) header_ += ",x_" + n;  // the search variables
-    header_ += ",w_d,w_p,w_s,w_r,m,s,d_max,cnp_period,objective,undefined,seconds,check";
-    load();
-    fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
-    if (fd_ < 0) throw Error(path_ + ": cannot open the evaluation log: " + std::strerror(errno));
-    if (rows_.empty() && !had_header_) write_all(fd_, header_ + "\n", path_);
-  }
-  ~EvaluationLog() {
-    if (fd_ >= 0) ::close(fd_);
-  }
-  EvaluationLog(const EvaluationLog&) = delete;
-  EvaluationLog& operator=(const EvaluationLog&) = delete;
+  EvaluationLog(const std::string& path, const std::vector<std::string>& variable_names)
+      : nvars_(variable_names.size()), log_(path, header(variable_names), ResultsLog::BadLine::CutHere,
+                                            [this](std::string_view row, int) { return read_row(row); },
+                                            [&path](std::string_view) {
+                                              return path + ": the log's columns differ from this command's (use a fresh --out)";
+                                            }) {}
 
   std::size_t size() const { return rows_.size(); }
   std::size_t variables() const { return nvars_; }
@@ -340,7 +323,7 @@ class EvaluationLog {
     const auto i = static_cast<std::size_t>(index);
     if (i >= rows_.size()) return std::nullopt;
     if (rows_[i].key != k) {
-      throw Error(path_ + ": row " + std::to_string(index + 2) +
+      throw Error(log_.path() + ": row " + std::to_string(index + 2) +
                   " does not match the evaluation the search asks for; the log belongs to another command "
                   "(use a fresh --out)");
     }
@@ -350,9 +333,7 @@ class EvaluationLog {
   void append(const std::string& k, double objective, int undefined, double seconds) {
     char sec[32];
     std::snprintf(sec, sizeof sec, "%.3f", seconds);
-    const std::string row = k + "," + exact(objective) + "," + std::to_string(undefined) + "," + sec;
-    // one write(2) of the whole line: a kill leaves whole lines or one torn last line
-    write_all(fd_, row + "," + hex64(fnv1a(row)) + "\n", path_);
+    log_.append(k + "," + exact(objective) + "," + std::to_string(undefined) + "," + sec);
     rows_.push_back({k, objective, undefined});
   }
 
@@ -363,55 +344,27 @@ class EvaluationLog {
     int undefined = 0;
   };
 
-  // reads the finished rows; a torn or corrupt tail is cut off (the evaluations are redone)
-  void load() {
-    std::ifstream in(path_, std::ios::binary);
-    if (!in) return;
-    std::stringstream buf;
-    buf << in.rdbuf();
-    const std::string text = buf.str();
-    std::size_t pos = 0, keep = 0;
-    bool first = true;
-    while (pos < text.size()) {
-      const std::size_t nl = text.find('\n', pos);
-      if (nl == std::string::npos) break;  // torn last line
-      const std::string line = text.substr(pos, nl - pos);
-      if (first) {
-        if (line != header_) {
-          throw Error(path_ + ": the log's columns differ from this command's (use a fresh --out)");
-        }
-        first = false;
-        had_header_ = true;
-      } else {
-        const std::size_t c = line.rfind(',');
-        if (c == std::string::npos || hex64(fnv1a(line.substr(0, c))) != line.substr(c + 1)) break;
-        const std::vector<std::string> f = split_csv(line.substr(0, c));
-        // key fields: 3 + nvars + 8, then objective, undefined, seconds
-        const std::size_t nkey = 3 + nvars_ + 8;
-        if (f.size() != nkey + 3) break;
-        std::string k = f[0];
-        for (std::size_t i = 1; i < nkey; ++i) k += "," + f[i];
-        if (f[0] != std::to_string(rows_.size())) break;
-        rows_.push_back({k, std::strtod(f[nkey].c_str(), nullptr), std::atoi(f[nkey + 1].c_str())});
-      }
-      pos = nl + 1;
-      keep = pos;
-    }
-    if (keep < text.size()) {
-      // cut the torn tail so appended rows follow whole lines
-      std::error_code ec;
-      std::filesystem::resize_file(path_, keep, ec);
-      if (ec) throw Error(path_ + ": cannot cut the torn last line: " + ec.message());
-      if (keep == 0) had_header_ = false;
-    }
+  static std::string header(const std::vector<std::string>& variable_names) {
+    std::string h = "eval,phase,label";
+    for (const auto& n : variable_names) h += ",x_" + n;  // the search variables
+    return h + ",w_d,w_p,w_s,w_r,m,s,d_max,cnp_period,objective,undefined,seconds,check";
   }
 
-  std::string path_;
+  // keeps a row read back from the log if it is the next one in order and whole
+  bool read_row(std::string_view row) {
+    const std::vector<std::string> f = split_csv(std::string(row));
+    // key fields: 3 + nvars + 8, then objective, undefined, seconds
+    const std::size_t nkey = 3 + nvars_ + 8;
+    if (f.size() != nkey + 3 || f[0] != std::to_string(rows_.size())) return false;
+    std::string k = f[0];
+    for (std::size_t i = 1; i < nkey; ++i) k += "," + f[i];
+    rows_.push_back({k, std::strtod(f[nkey].c_str(), nullptr), std::atoi(f[nkey + 1].c_str())});
+    return true;
+  }
+
   std::size_t nvars_;
-  std::string header_;
-  bool had_header_ = false;
-  std::vector<Row> rows_;
-  int fd_ = -1;
+  std::vector<Row> rows_;  // declared before log_: filled while log_ is opened
+  ResultsLog log_;
 };
 
 struct PoolMean {
