@@ -13,8 +13,9 @@
 #include "model/config.h"
 #include "model/error.h"
 #include "model/generator.h"
+#include "model/hash.h"
 #include "model/random.h"
-#include "benchmarks/bench_results.h"
+#include "model/seed_streams.h"
 #include "tuning/tuner.h"
 
 namespace dta::app {
@@ -264,7 +265,7 @@ void run_eval(const EvalArgs& a, const GlobalOptions& global) {
     scenario_seed_value = scenario_seed(key, a.seed);
     scenario = generate_scenario_from_seed(key, scenario_seed_value, data);
   }
-  const std::uint64_t rs = a.run_seed ? *a.run_seed : derive_seed(scenario_seed_value, {0x72756e});
+  const std::uint64_t rs = a.run_seed ? *a.run_seed : derive_seed(scenario_seed_value, {seed_streams::kRun});
   Metrics m;
   const std::optional<double> j = evaluate_one(scenario, data, base.sim, allocator, t, objective, rs, &m);
   std::printf("setting %s\n", describe(t).c_str());

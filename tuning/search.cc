@@ -7,6 +7,7 @@
 
 #include "model/error.h"
 #include "model/random.h"
+#include "model/seed_streams.h"
 
 namespace dta {
 
@@ -226,7 +227,7 @@ SearchResult search(const SearchProblem& problem, const SearchOptions& options) 
   nlopt::srand(options.seed);
   if (options.algorithm == Algorithm::Random) {
     // the start point, then uniform points in the box
-    Rng rng(derive_seed(options.seed, {0x72616e64ULL}));
+    Rng rng(derive_seed(options.seed, {seed_streams::kRandomSearch}));
     Callback cb;
     cb.problem = &problem;
     cb.result = &r;

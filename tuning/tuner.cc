@@ -16,6 +16,7 @@
 #include "model/random.h"
 #include "model/hash.h"
 #include "model/results_log.h"
+#include "model/seed_streams.h"
 #include "sim/parallel.h"
 
 namespace dta {
@@ -153,14 +154,10 @@ void PoolSpec::validate() const {
   }
 }
 
-namespace {
-constexpr std::uint64_t kRunStream = 0x72756e;  // "run": as the benchmark harness derives run seeds
-}
-
 std::vector<PoolEntry> make_pool(const PoolSpec& spec, PoolKind kind, int size, std::uint64_t seed,
                                  std::uint64_t stream) {
   spec.validate();
-  const std::uint64_t tag = 0x706f6f6c00ULL + static_cast<std::uint64_t>(kind);  // "pool" + kind
+  const std::uint64_t tag = seed_streams::kPool + static_cast<std::uint64_t>(kind);
   const std::uint64_t base = derive_seed(seed, {tag, stream});
   const std::size_t nf = spec.families.size();
   const std::size_t ns = spec.task_counts.size() * spec.robot_counts.size();
@@ -175,7 +172,7 @@ std::vector<PoolEntry> make_pool(const PoolSpec& spec, PoolKind kind, int size, 
     e.key.robots = spec.robot_counts[set % spec.robot_counts.size()];
     e.key.index = static_cast<int>(u / (nf * ns));
     e.scenario_seed = scenario_seed(e.key, base);
-    e.run_seed = derive_seed(e.scenario_seed, {kRunStream});
+    e.run_seed = derive_seed(e.scenario_seed, {seed_streams::kRun});  // as the benchmark harness
     pool.push_back(e);
   }
   return pool;
@@ -504,7 +501,7 @@ TuneReport run_tuning(const TuneOptions& o, PoolEvaluator& evaluator) {
 
   for (int r = 0; r < o.repeat; ++r) {
     RepeatResult rr;
-    rr.search_seed = r == 0 ? o.seed : derive_seed(o.seed, {0x726570ULL, static_cast<std::uint64_t>(r)});
+    rr.search_seed = r == 0 ? o.seed : derive_seed(o.seed, {seed_streams::kRepeat, static_cast<std::uint64_t>(r)});
     const std::vector<PoolEntry> train =
         make_pool(o.pools, PoolKind::Train, o.train, o.seed, static_cast<std::uint64_t>(r));
     for (const auto& e : train) {
@@ -622,7 +619,7 @@ TuneReport run_tuning(const TuneOptions& o, PoolEvaluator& evaluator) {
       }
     }
     if (a.size() < 2) throw Error("tune: fewer than 2 test scenarios have the objective defined for both settings");
-    rr.test = compare_paired(a, b, o.bootstrap, derive_seed(o.seed, {0x626f6f74ULL, static_cast<std::uint64_t>(r)}));
+    rr.test = compare_paired(a, b, o.bootstrap, derive_seed(o.seed, {seed_streams::kBootstrap, static_cast<std::uint64_t>(r)}));
     report.repeats.push_back(std::move(rr));
   }
 
