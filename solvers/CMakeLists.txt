@@ -9,6 +9,14 @@ add_library(dta_solvers STATIC
   lp_bound.cc
   assignment_io.cc
   mkp.cc
+  mkp_core.cc
+  mkp_fill.cc
+  mkp_bounds.cc
+  mkp_heuristics.cc
+  mkp_search.cc
+  mkp_lagrangian.cc
+  mkp_knapsack_search.cc
+  mkp_bin_completion.cc
   mkp_dw.cc
   gap.cc
   route_dp.cc

@@ -1,0 +1,60 @@
+// Internal to the multiple knapsack solver (solvers/mkp_*.cc); not part of the public API of
+// solvers/mkp.h.
+//
+// The fill-count bound of the knapsack search and of mkp_fill_count_bound (see solvers/mkp.h).
+// With losses t_i = w_i - p_i the profit of a set S is w(S) - t(S). A solution with k_j items
+// in knapsack j fills j at most G_j(k_j), the largest sum of exactly k_j weights of the items
+// that may enter j not above c_j; with K items in all it fills at most the K largest weights,
+// and it loses at least the K smallest t_i. Every solution has some counts (k_1, .., k_m), so
+// the maximum over them of min(sum_j G_j(k_j), the K largest weights, sum_j c'_j) less the K
+// smallest losses bounds the optimum. Two refinements tighten each count K:
+// - nested: for the t smallest knapsacks B and the rest A, the k_B items in B fill B at most
+//   D_B(k_B) (their G_j convolved) and the K - k_B others fill A at most min(their K - k_B
+//   largest weights, A's capacities);
+// - deficit: with tau the K-th largest weight, K items weigh at most H(K) (the K largest) less
+//   the shortfalls max(0, tau - w_i) of their items, and by a multiplier a / 16 that combines
+//   with the per-knapsack fills into one DP over count and capacity per knapsack.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace dta::solvers::mkp_internal {
+
+// the scratch of fill_count_bound, kept by the caller across calls (no allocation per node)
+struct DeficitScratch {
+  std::vector<std::int64_t> g, inc, d, nd, conv;
+  std::int64_t left = 0;  // DP cells left to this call of fill_count_bound
+};
+struct CountBoundScratch {
+  std::vector<std::uint64_t> bits;
+  std::vector<std::int64_t> g, d, nd, tw, ts, hw, ht, inc;
+  std::vector<std::vector<std::int64_t>> gs;  // per knapsack its G_j(0..), exact or relaxed
+  std::vector<std::int64_t> chain, pd;        // nested bound per count, prefix convolution
+  std::vector<std::size_t> order;
+  DeficitScratch def;
+};
+
+// the fill-count bound: with t_i = w_i - p_i, the profit of a set S is w(S) - t(S). For a
+// solution with K items in all, k_j of them in knapsack j: the fill of j is at most G_j(k_j),
+// the largest sum of exactly k_j weights of the items that may enter j not above c_j; the total
+// fill is at most min(sum_j G_j(k_j), the K largest weights, cap_sum), and t(S) is at least
+// the K smallest t_i. Maximised over (k_1, .., k_m) this bounds the profit of the items; for
+// inverse strongly correlated items (t_i = 10) it weighs the fill each knapsack can reach
+// against the items it needs to reach it, which the surrogate pools.
+// G_j is exact (a bitset per count) where that costs at most `exact_budget` word operations,
+// else relaxed to min(red_j, the k heaviest candidates' weights), concave in k, so that all
+// relaxed knapsacks merge by their sorted increments. Only the counts K whose pooled bound
+// min(K largest weights, cap_sum) - (K smallest t_i) exceeds `target` are examined (the others
+// cannot exceed it). cand[j]: the items that may enter knapsack j (weights <= cap[j]);
+// `items`: all of them; red[j] <= cap[j] a bound on the fill of j.
+std::int64_t fill_count_bound(const std::vector<std::int64_t>& w, const std::vector<std::int64_t>& p,
+                              const std::vector<int>& items,
+                              const std::vector<std::vector<int>>& cand,
+                              const std::vector<std::int64_t>& cap,
+                              const std::vector<std::int64_t>& red, std::int64_t cap_sum,
+                              std::int64_t target, std::int64_t exact_budget,
+                              std::int64_t deficit_budget, CountBoundScratch& sc);
+
+}  // namespace dta::solvers::mkp_internal

@@ -1,0 +1,66 @@
+// Internal to the multiple knapsack solver (solvers/mkp_*.cc); not part of the public API of
+// solvers/mkp.h.
+//
+// The reduced instance the exact solver works on (Core) and the helpers all its parts share.
+// build_core leaves out the items of profit 0 and those that fit no allowed knapsack (neither
+// can raise the value of a solution), puts the items of weight 0 into the first knapsack they
+// are allowed in (they cost no capacity, so some optimum holds them all), and sorts the rest
+// by decreasing efficiency p_i / w_i, which the Dantzig bounds, the break item and the
+// branching order of every search rely on. Knapsacks whose allowed columns are equal share a
+// class: two of them with the same residual capacity are interchangeable, which the searches
+// use to try only one.
+#pragma once
+
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "solvers/problems.h"
+
+namespace dta::solvers::mkp_internal {
+
+__extension__ typedef __int128 i128;
+using Clock = std::chrono::steady_clock;
+constexpr std::int64_t kInf = std::numeric_limits<std::int64_t>::max();
+
+inline double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+inline std::size_t sz(int i) { return static_cast<std::size_t>(i); }
+
+// p_a / w_a > p_b / w_b without division (weights > 0)
+inline bool more_efficient(std::int64_t pa, std::int64_t wa, std::int64_t pb, std::int64_t wb) {
+  return static_cast<i128>(pa) * wb > static_cast<i128>(pb) * wa;
+}
+
+// the reduced problem the search works on: items that matter (profit > 0, weight > 0, fitting
+// some allowed knapsack), sorted by decreasing efficiency; zero-weight items already placed
+struct Core {
+  int n = 0;
+  int m = 0;
+  std::vector<std::int64_t> w;
+  std::vector<std::int64_t> p;
+  std::vector<int> orig;            // index in the caller's instance
+  std::vector<std::uint8_t> allow;  // n x m: may go into j and w_i <= c_j
+  std::vector<std::int64_t> cap;    // m capacities
+  std::vector<int> bin_class;       // knapsacks with the same allowed column share a class
+  std::vector<int> fixed;           // caller's assignment of the items decided in reduction
+  std::int64_t fixed_value = 0;
+  bool allowed(int i, int j) const { return allow[sz(i) * sz(m) + sz(j)] != 0; }
+};
+
+Core build_core(const MkpInstance& in);
+
+// 0, 1, .., n - 1: every core item
+std::vector<int> all_items(const Core& c);
+
+// the profit of a core assignment (per core item its knapsack or -1)
+std::int64_t core_value(const Core& c, const std::vector<int>& bin);
+
+// map a core assignment back to the caller's items
+std::vector<int> to_original(const Core& c, const std::vector<int>& bin);
+
+}  // namespace dta::solvers::mkp_internal
