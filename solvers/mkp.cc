@@ -129,16 +129,16 @@ MkpResult solve_mkp(const MkpInstance& in, const MkpOptions& options) {
   const auto start = Clock::now();
   validate(in);
   options.validate();
-  const Core c = build_core(in);
-  Search s(c, options, start);
-  s.run();
+  const Core core = build_core(in);
+  Search search(core, options, start);
+  search.run();
   MkpResult r;
-  r.assignment = to_original(c, s.best_bin);
-  r.value = c.fixed_value + s.best_value;
-  r.upper_bound = c.fixed_value + s.upper_bound;
-  r.status = s.complete ? SolveStatus::Optimal : SolveStatus::Feasible;
+  r.assignment = to_original(core, search.incumbent.bin_of_item);
+  r.value = core.fixed_value + search.incumbent.value;
+  r.upper_bound = core.fixed_value + search.upper_bound;
+  r.status = search.complete ? SolveStatus::Optimal : SolveStatus::Feasible;
   if (r.value == r.upper_bound) r.status = SolveStatus::Optimal;
-  r.nodes = s.nodes;
+  r.nodes = search.nodes;
   r.seconds = seconds_since(start);
   return r;
 }

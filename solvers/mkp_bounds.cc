@@ -20,8 +20,9 @@ namespace {
 
 // the most of the candidate items (weights w) that fit together in a knapsack of capacity cap,
 // the lightest first, and at most limit; scratch holds the sorted weights
-std::size_t most_items_fitting(const std::vector<std::int64_t>& w, const std::vector<int>& cand, std::int64_t cap,
-                               std::size_t limit, std::vector<std::int64_t>& scratch) {
+std::size_t most_items_fitting(const std::vector<std::int64_t>& w, const std::vector<int>& cand,
+                               std::int64_t cap, std::size_t limit,
+                               std::vector<std::int64_t>& scratch) {
   scratch.clear();
   for (int i : cand) scratch.push_back(w[sz(i)]);
   std::sort(scratch.begin(), scratch.end());
@@ -41,7 +42,8 @@ constexpr std::int64_t kNoCount = std::numeric_limits<std::int64_t>::min() / 4;
 // the knapsacks whose per-count values are concave, merged: d[k] = the sum of the k largest
 // of their increments `inc` (sorted here), kNoCount past them; d has K + 1 entries. Returns
 // the largest count reached.
-std::size_t merge_concave(std::vector<std::int64_t>& inc, std::size_t K, std::vector<std::int64_t>& d) {
+std::size_t merge_concave(std::vector<std::int64_t>& inc, std::size_t K,
+                          std::vector<std::int64_t>& d) {
   std::sort(inc.begin(), inc.end(), std::greater<>());
   d.assign(K + 1, kNoCount);
   d[0] = 0;
@@ -81,54 +83,54 @@ std::int64_t deficit_count_bound(const std::vector<std::int64_t>& w,
   auto value = [&](int i) {
     return a * w[sz(i)] - (16 - a) * std::max<std::int64_t>(0, tau - w[sz(i)]);
   };
-  sc.inc.clear();
+  sc.increments.clear();
   std::vector<std::size_t> exact;
   std::vector<std::size_t> kmax(m, 0);
   for (std::size_t j = 0; j < m; ++j) {
     if (cand[j].empty()) continue;
-    kmax[j] = most_items_fitting(w, cand[j], cap[j], kk, sc.g);
+    kmax[j] = most_items_fitting(w, cand[j], cap[j], kk, sc.values);
     const i128 cells = static_cast<i128>(cand[j].size()) * kmax[j] * (cap[j] + 1);
-    if (cells <= budget && cells <= sc.left) {
-      sc.left -= static_cast<std::int64_t>(cells);
+    if (cells <= budget && cells <= sc.cells_left) {
+      sc.cells_left -= static_cast<std::int64_t>(cells);
       exact.push_back(j);
       continue;
     }
     // relaxed: min(a red_j, the k largest values), increments of it
-    sc.g.clear();
-    for (int i : cand[j]) sc.g.push_back(value(i));
-    std::sort(sc.g.begin(), sc.g.end(), std::greater<>());
+    sc.values.clear();
+    for (int i : cand[j]) sc.values.push_back(value(i));
+    std::sort(sc.values.begin(), sc.values.end(), std::greater<>());
     std::int64_t top = 0, prev = 0;
     for (std::size_t k = 1; k <= kmax[j]; ++k) {
-      top += sc.g[k - 1];
+      top += sc.values[k - 1];
       const std::int64_t f = std::min(a * red[j], top);
-      sc.inc.push_back(f - prev);
+      sc.increments.push_back(f - prev);
       prev = f;
     }
   }
   // concave increments merge in decreasing order (the first k of them: the best k-item share)
-  std::size_t reach = merge_concave(sc.inc, kk, sc.d);
+  std::size_t reach = merge_concave(sc.increments, kk, sc.best_at_count);
   for (std::size_t j : exact) {
     const std::size_t km = kmax[j];
     const auto cols = static_cast<std::size_t>(cap[j]) + 1;
     // f[k][c]: best sum of exactly k values within weight c
-    sc.nd.assign((km + 1) * cols, kNoCount);
-    for (std::size_t c = 0; c < cols; ++c) sc.nd[c] = 0;
+    sc.table.assign((km + 1) * cols, kNoCount);
+    for (std::size_t c = 0; c < cols; ++c) sc.table[c] = 0;
     for (int i : cand[j]) {
       const auto wi = static_cast<std::size_t>(w[sz(i)]);
       const std::int64_t vi = value(i);
       for (std::size_t k = km; k >= 1; --k) {
-        std::int64_t* dst = sc.nd.data() + k * cols;
-        const std::int64_t* src = sc.nd.data() + (k - 1) * cols;
+        std::int64_t* dst = sc.table.data() + k * cols;
+        const std::int64_t* src = sc.table.data() + (k - 1) * cols;
         for (std::size_t c = cols; c-- > wi;) {
           if (src[c - wi] != kNoCount && src[c - wi] + vi > dst[c]) dst[c] = src[c - wi] + vi;
         }
       }
     }
-    sc.g.assign(km + 1, kNoCount);
-    for (std::size_t k = 0; k <= km; ++k) sc.g[k] = sc.nd[k * cols + cols - 1];
-    reach = add_knapsack_counts(sc.d, reach, sc.g, kk, sc.conv);
+    sc.values.assign(km + 1, kNoCount);
+    for (std::size_t k = 0; k <= km; ++k) sc.values[k] = sc.table[k * cols + cols - 1];
+    reach = add_knapsack_counts(sc.best_at_count, reach, sc.values, kk, sc.convolution);
   }
-  return sc.d[kk];
+  return sc.best_at_count[kk];
 }
 
 }  // namespace
@@ -146,8 +148,8 @@ std::int64_t deficit_count_bound(const std::vector<std::int64_t>& w,
 // min(K largest weights, cap_sum) - (K smallest t_i) exceeds `target` are examined (the others
 // cannot exceed it). cand[j]: the items that may enter knapsack j (weights <= cap[j]);
 // `items`: all of them; red[j] <= cap[j] a bound on the fill of j.
-std::int64_t fill_count_bound(const std::vector<std::int64_t>& w, const std::vector<std::int64_t>& p,
-                              const std::vector<int>& items,
+std::int64_t fill_count_bound(const std::vector<std::int64_t>& w,
+                              const std::vector<std::int64_t>& p, const std::vector<int>& items,
                               const std::vector<std::vector<int>>& cand,
                               const std::vector<std::int64_t>& cap,
                               const std::vector<std::int64_t>& red, std::int64_t cap_sum,
@@ -156,42 +158,42 @@ std::int64_t fill_count_bound(const std::vector<std::int64_t>& w, const std::vec
   const std::size_t m = cand.size();
   const std::size_t q = items.size();
   // pooled: the K largest weights (hw) and the K smallest losses (ht)
-  sc.tw.clear();
-  sc.ts.clear();
+  sc.weights_desc.clear();
+  sc.losses_asc.clear();
   for (int i : items) {
-    sc.tw.push_back(w[sz(i)]);
-    sc.ts.push_back(w[sz(i)] - p[sz(i)]);
+    sc.weights_desc.push_back(w[sz(i)]);
+    sc.losses_asc.push_back(w[sz(i)] - p[sz(i)]);
   }
-  std::sort(sc.tw.begin(), sc.tw.end(), std::greater<>());
-  std::sort(sc.ts.begin(), sc.ts.end());
-  sc.hw.assign(q + 1, 0);
-  sc.ht.assign(q + 1, 0);
+  std::sort(sc.weights_desc.begin(), sc.weights_desc.end(), std::greater<>());
+  std::sort(sc.losses_asc.begin(), sc.losses_asc.end());
+  sc.heaviest_sum.assign(q + 1, 0);
+  sc.least_loss_sum.assign(q + 1, 0);
   for (std::size_t k = 1; k <= q; ++k) {
-    sc.hw[k] = sc.hw[k - 1] + sc.tw[k - 1];
-    sc.ht[k] = sc.ht[k - 1] + sc.ts[k - 1];
+    sc.heaviest_sum[k] = sc.heaviest_sum[k - 1] + sc.weights_desc[k - 1];
+    sc.least_loss_sum[k] = sc.least_loss_sum[k - 1] + sc.losses_asc[k - 1];
   }
   std::int64_t best = 0;  // K = 0
   std::size_t khi = 0, klo = q + 1;
   for (std::size_t k = 1; k <= q; ++k) {
-    if (std::min(sc.hw[k], cap_sum) - sc.ht[k] > target) {
+    if (std::min(sc.heaviest_sum[k], cap_sum) - sc.least_loss_sum[k] > target) {
       khi = k;
       klo = std::min(klo, k);
     }
   }
   for (std::size_t k = khi + 1; k <= q; ++k) {
-    best = std::max(best, std::min(sc.hw[k], cap_sum) - sc.ht[k]);
+    best = std::max(best, std::min(sc.heaviest_sum[k], cap_sum) - sc.least_loss_sum[k]);
   }
   if (khi == 0) return best;
-  sc.def.left = deficit_budget;
+  sc.deficit.cells_left = deficit_budget;
   // relaxed knapsacks: increments of min(red_j, k heaviest) in inc; exact ones convolved after
-  sc.inc.clear();
+  sc.increments.clear();
   std::vector<std::size_t> exact;
   std::vector<std::size_t> kmax(m, 0);
-  sc.gs.resize(m);
+  sc.fill_by_knapsack.resize(m);
   for (std::size_t j = 0; j < m; ++j) {
-    sc.gs[j].assign(1, 0);
+    sc.fill_by_knapsack[j].assign(1, 0);
     if (cand[j].empty()) continue;
-    kmax[j] = most_items_fitting(w, cand[j], cap[j], khi, sc.g);
+    kmax[j] = most_items_fitting(w, cand[j], cap[j], khi, sc.fill_at_count);
     const i128 cost = static_cast<i128>(cand[j].size()) * kmax[j] * (cap[j] / 64 + 1);
     if (cost <= exact_budget) {
       exact.push_back(j);
@@ -199,14 +201,15 @@ std::int64_t fill_count_bound(const std::vector<std::int64_t>& w, const std::vec
     }
     std::int64_t fill = 0;
     for (std::size_t k = 1; k <= kmax[j]; ++k) {
-      const std::int64_t next = std::min(red[j], fill + sc.g[sc.g.size() - k]);
-      sc.inc.push_back(next - fill);
-      sc.gs[j].push_back(next);
+      const std::int64_t next =
+          std::min(red[j], fill + sc.fill_at_count[sc.fill_at_count.size() - k]);
+      sc.increments.push_back(next - fill);
+      sc.fill_by_knapsack[j].push_back(next);
       fill = next;
     }
   }
   // d[K]: the largest sum_j G_j(k_j) with sum_j k_j = K, K <= khi
-  std::size_t reach = merge_concave(sc.inc, khi, sc.d);
+  std::size_t reach = merge_concave(sc.increments, khi, sc.best_at_count);
   for (std::size_t j : exact) {
     const std::size_t km = kmax[j];
     // G_j(k) by a bitset per count: bit s of row k set if k items weigh exactly s
@@ -230,51 +233,56 @@ std::int64_t fill_count_bound(const std::vector<std::int64_t>& w, const std::vec
         dst[words - 1] &= top_mask;
       }
     }
-    sc.g.assign(km + 1, kNoCount);
+    sc.fill_at_count.assign(km + 1, kNoCount);
     for (std::size_t k = 0; k <= km; ++k) {
       const std::uint64_t* row = sc.bits.data() + k * words;
       for (std::size_t t = words; t-- > 0;) {
         if (row[t] != 0) {
-          sc.g[k] = std::min(red[j], static_cast<std::int64_t>(t * 64) +
-                                         (63 - __builtin_clzll(row[t])));
+          sc.fill_at_count[k] =
+              std::min(red[j], static_cast<std::int64_t>(t * 64) + (63 - __builtin_clzll(row[t])));
           break;
         }
       }
     }
-    sc.gs[j] = sc.g;
-    reach = add_knapsack_counts(sc.d, reach, sc.g, khi, sc.nd);
+    sc.fill_by_knapsack[j] = sc.fill_at_count;
+    reach = add_knapsack_counts(sc.best_at_count, reach, sc.fill_at_count, khi, sc.convolution);
   }
   // nested: for the t smallest knapsacks B (by capacity) and the rest A, a solution with k_B
   // items in B fills B at most D_B(k_B) (their G_j convolved) and A at most min(the K - k_B
   // largest weights, the sum of A's red_j), which sees small knapsacks that only light items
   // fill without slack (iscor dissimilar n = 1000: a knapsack of 64 and one of 1,113 against
   // nine of up to 111,925). Examined for the counts klo..khi the pooled bound leaves open.
-  sc.chain.assign(khi + 1, kInf);
-  sc.order.clear();
+  sc.nested_bound.assign(khi + 1, kInf);
+  sc.by_capacity.clear();
   for (std::size_t j = 0; j < m; ++j) {
-    if (!cand[j].empty()) sc.order.push_back(j);
+    if (!cand[j].empty()) sc.by_capacity.push_back(j);
   }
-  std::stable_sort(sc.order.begin(), sc.order.end(), [&](std::size_t a, std::size_t b) { return cap[a] < cap[b]; });
+  std::stable_sort(sc.by_capacity.begin(), sc.by_capacity.end(),
+                   [&](std::size_t a, std::size_t b) { return cap[a] < cap[b]; });
   std::int64_t cap_a = 0;
-  for (std::size_t j : sc.order) cap_a += red[j];
-  sc.pd.assign(khi + 1, kNoCount);
-  sc.pd[0] = 0;
+  for (std::size_t j : sc.by_capacity) cap_a += red[j];
+  sc.nested_prefix.assign(khi + 1, kNoCount);
+  sc.nested_prefix[0] = 0;
   std::size_t pd_reach = 0;
-  for (std::size_t t = 0; t + 1 < sc.order.size(); ++t) {
-    const std::size_t j = sc.order[t];
-    pd_reach = add_knapsack_counts(sc.pd, pd_reach, sc.gs[j], khi, sc.nd);
+  for (std::size_t t = 0; t + 1 < sc.by_capacity.size(); ++t) {
+    const std::size_t j = sc.by_capacity[t];
+    pd_reach = add_knapsack_counts(sc.nested_prefix, pd_reach, sc.fill_by_knapsack[j], khi,
+                                   sc.convolution);
     cap_a -= red[j];
     for (std::size_t k = klo; k <= khi; ++k) {
       std::int64_t most = kNoCount;
       for (std::size_t kb = 0; kb <= std::min(k, pd_reach); ++kb) {
-        if (sc.pd[kb] != kNoCount) most = std::max(most, sc.pd[kb] + std::min(sc.hw[k - kb], cap_a));
+        if (sc.nested_prefix[kb] != kNoCount)
+          most = std::max(most, sc.nested_prefix[kb] + std::min(sc.heaviest_sum[k - kb], cap_a));
       }
-      sc.chain[k] = std::min(sc.chain[k], most);
+      sc.nested_bound[k] = std::min(sc.nested_bound[k], most);
     }
   }
   for (std::size_t k = 1; k <= reach; ++k) {
-    if (sc.d[k] == kNoCount) continue;
-    std::int64_t bk = std::min({sc.d[k], sc.hw[k], cap_sum, sc.chain[k]}) - sc.ht[k];
+    if (sc.best_at_count[k] == kNoCount) continue;
+    std::int64_t bk =
+        std::min({sc.best_at_count[k], sc.heaviest_sum[k], cap_sum, sc.nested_bound[k]}) -
+        sc.least_loss_sum[k];
     if (bk > target && deficit_budget > 0) {
       // the deficit: K items weigh at most H(K) less, for each of them lighter than the K-th
       // largest weight tau, its shortfall tau - w_i. So 16 F <= a sum_j f_j + (16 - a) (H(K)
@@ -283,12 +291,12 @@ std::int64_t fill_count_bound(const std::vector<std::int64_t>& w, const std::vec
       // capacity where it costs at most deficit_budget cells, else min(a red_j, the k largest
       // v_i)), convolved over the knapsacks as d is
       // (until the count is closed; the DP cells of all of them within deficit_budget)
-      const std::int64_t tau = sc.tw[k - 1];
+      const std::int64_t tau = sc.weights_desc[k - 1];
       for (std::int64_t a : {15, 14, 12}) {
         const std::int64_t db =
-            deficit_count_bound(w, cand, cap, red, k, tau, a, deficit_budget, sc.def);
+            deficit_count_bound(w, cand, cap, red, k, tau, a, deficit_budget, sc.deficit);
         if (db == kNoCount) break;  // no way to place k items: bk stands
-        bk = std::min(bk, ((16 - a) * sc.hw[k] + db) / 16 - sc.ht[k]);
+        bk = std::min(bk, ((16 - a) * sc.heaviest_sum[k] + db) / 16 - sc.least_loss_sum[k]);
         if (bk <= target) break;
       }
     }

@@ -24,16 +24,28 @@ namespace dta::solvers::mkp_internal {
 
 // the scratch of fill_count_bound, kept by the caller across calls (no allocation per node)
 struct DeficitScratch {
-  std::vector<std::int64_t> g, inc, d, nd, conv;
-  std::int64_t left = 0;  // DP cells left to this call of fill_count_bound
+  std::vector<std::int64_t> values;         // per count a knapsack's best, or sorted values
+  std::vector<std::int64_t> increments;     // of the relaxed knapsacks
+  std::vector<std::int64_t> best_at_count;  // over the knapsacks merged so far
+  std::vector<std::int64_t> table;          // the DP over count and capacity of one knapsack
+  std::vector<std::int64_t> convolution;    // scratch of add_knapsack_counts
+  std::int64_t cells_left = 0;              // DP cells left to this call of fill_count_bound
 };
 struct CountBoundScratch {
-  std::vector<std::uint64_t> bits;
-  std::vector<std::int64_t> g, d, nd, tw, ts, hw, ht, inc;
-  std::vector<std::vector<std::int64_t>> gs;  // per knapsack its G_j(0..), exact or relaxed
-  std::vector<std::int64_t> chain, pd;        // nested bound per count, prefix convolution
-  std::vector<std::size_t> order;
-  DeficitScratch def;
+  std::vector<std::uint64_t> bits;           // per count a bitset of the reachable weight sums
+  std::vector<std::int64_t> fill_at_count;   // G_j(0..) of one knapsack
+  std::vector<std::int64_t> best_at_count;   // max sum_j G_j(k_j) with sum_j k_j = K
+  std::vector<std::int64_t> convolution;     // scratch of add_knapsack_counts
+  std::vector<std::int64_t> weights_desc;    // the items' weights, decreasing
+  std::vector<std::int64_t> losses_asc;      // their losses t_i, increasing
+  std::vector<std::int64_t> heaviest_sum;    // H(K): the K largest weights
+  std::vector<std::int64_t> least_loss_sum;  // the K smallest losses
+  std::vector<std::int64_t> increments;      // of the relaxed knapsacks' G_j
+  std::vector<std::vector<std::int64_t>> fill_by_knapsack;  // per knapsack its G_j(0..)
+  std::vector<std::int64_t> nested_bound;                   // per count the nested bound
+  std::vector<std::int64_t> nested_prefix;                  // D_B of the smallest knapsacks so far
+  std::vector<std::size_t> by_capacity;  // the knapsacks with candidates, by capacity
+  DeficitScratch deficit;
 };
 
 // the fill-count bound: with t_i = w_i - p_i, the profit of a set S is w(S) - t(S). For a
@@ -49,8 +61,8 @@ struct CountBoundScratch {
 // min(K largest weights, cap_sum) - (K smallest t_i) exceeds `target` are examined (the others
 // cannot exceed it). cand[j]: the items that may enter knapsack j (weights <= cap[j]);
 // `items`: all of them; red[j] <= cap[j] a bound on the fill of j.
-std::int64_t fill_count_bound(const std::vector<std::int64_t>& w, const std::vector<std::int64_t>& p,
-                              const std::vector<int>& items,
+std::int64_t fill_count_bound(const std::vector<std::int64_t>& w,
+                              const std::vector<std::int64_t>& p, const std::vector<int>& items,
                               const std::vector<std::vector<int>>& cand,
                               const std::vector<std::int64_t>& cap,
                               const std::vector<std::int64_t>& red, std::int64_t cap_sum,

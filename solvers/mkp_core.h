@@ -39,28 +39,29 @@ inline bool more_efficient(std::int64_t pa, std::int64_t wa, std::int64_t pb, st
 // the reduced problem the search works on: items that matter (profit > 0, weight > 0, fitting
 // some allowed knapsack), sorted by decreasing efficiency; zero-weight items already placed
 struct Core {
-  int n = 0;
-  int m = 0;
-  std::vector<std::int64_t> w;
-  std::vector<std::int64_t> p;
-  std::vector<int> orig;            // index in the caller's instance
-  std::vector<std::uint8_t> allow;  // n x m: may go into j and w_i <= c_j
-  std::vector<std::int64_t> cap;    // m capacities
-  std::vector<int> bin_class;       // knapsacks with the same allowed column share a class
-  std::vector<int> fixed;           // caller's assignment of the items decided in reduction
-  std::int64_t fixed_value = 0;
-  bool allowed(int i, int j) const { return allow[sz(i) * sz(m) + sz(j)] != 0; }
+  int n = 0;                                // items
+  int m = 0;                                // knapsacks
+  std::vector<std::int64_t> weight;         // per item, > 0
+  std::vector<std::int64_t> profit;         // per item, > 0
+  std::vector<int> original_index;          // per item: its index in the caller's instance
+  std::vector<std::uint8_t> allowed_table;  // n x m: may go into j and w_i <= c_j
+  std::vector<std::int64_t> capacity;       // per knapsack
+  std::vector<int> knapsack_class;          // knapsacks with the same allowed column share a class
+  // per item of the caller's instance: its knapsack if the reduction decided it, else -1
+  std::vector<int> fixed_assignment;
+  std::int64_t fixed_value = 0;  // profit of the items placed by the reduction
+  bool allowed(int i, int j) const { return allowed_table[sz(i) * sz(m) + sz(j)] != 0; }
 };
 
 Core build_core(const MkpInstance& in);
 
 // 0, 1, .., n - 1: every core item
-std::vector<int> all_items(const Core& c);
+std::vector<int> all_items(const Core& core);
 
 // the profit of a core assignment (per core item its knapsack or -1)
-std::int64_t core_value(const Core& c, const std::vector<int>& bin);
+std::int64_t core_value(const Core& core, const std::vector<int>& bin);
 
 // map a core assignment back to the caller's items
-std::vector<int> to_original(const Core& c, const std::vector<int>& bin);
+std::vector<int> to_original(const Core& core, const std::vector<int>& bin);
 
 }  // namespace dta::solvers::mkp_internal

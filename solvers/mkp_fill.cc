@@ -67,7 +67,8 @@ void fill_subset_sum(const std::vector<std::int64_t>& wt, const std::vector<int>
     // in greedily, heaviest first, down to a residual of about keep
     // (and no larger than leaves the others enough weight, about cap - keep, for the greedy)
     const auto count = static_cast<std::int64_t>(cand.size());
-    const auto spare = static_cast<std::int64_t>(static_cast<i128>(count) * (total - cap + keep) / total);
+    const auto spare =
+        static_cast<std::int64_t>(static_cast<i128>(count) * (total - cap + keep) / total);
     const std::size_t pool_size = static_cast<std::size_t>(
         std::clamp<std::int64_t>(std::min(kBudget / (keep + wmax + 1), spare), 1, count));
     std::vector<std::uint8_t> in_pool(cand.size(), 0);
@@ -92,8 +93,8 @@ void fill_subset_sum(const std::vector<std::int64_t>& wt, const std::vector<int>
     }
     if (static_cast<std::int64_t>(pool.size() + 1) * (r + 1) > kBudget) {
       // shrink only (an empty pool stays empty)
-      pool.resize(std::min(pool.size(), static_cast<std::size_t>(std::max<std::int64_t>(
-                                            1, kBudget / (r + 1) - 1))));
+      pool.resize(std::min(
+          pool.size(), static_cast<std::size_t>(std::max<std::int64_t>(1, kBudget / (r + 1) - 1))));
     }
   } else {
     for (int c : cand) {
@@ -136,31 +137,31 @@ bool SmallKnapsack::solve(const std::vector<std::int64_t>& p, const std::vector<
                           std::int64_t cap, std::int64_t budget, std::int64_t& value,
                           std::vector<int>& selected, std::int64_t dfs_share) {
   const int q = static_cast<int>(p.size());
-  idx_.resize(sz(q));
-  std::iota(idx_.begin(), idx_.end(), 0);
-  std::sort(idx_.begin(), idx_.end(), [&](int a, int b) {
+  order_.resize(sz(q));
+  std::iota(order_.begin(), order_.end(), 0);
+  std::sort(order_.begin(), order_.end(), [&](int a, int b) {
     if (more_efficient(p[sz(a)], w[sz(a)], p[sz(b)], w[sz(b)])) return true;
     if (more_efficient(p[sz(b)], w[sz(b)], p[sz(a)], w[sz(a)])) return false;
     return a < b;
   });
-  ps_.resize(sz(q));
-  ws_.resize(sz(q));
-  wpre_.assign(sz(q) + 1, 0);
-  ppre_.assign(sz(q) + 1, 0);
+  profit_.resize(sz(q));
+  weight_.resize(sz(q));
+  weight_prefix_.assign(sz(q) + 1, 0);
+  profit_prefix_.assign(sz(q) + 1, 0);
   for (int t = 0; t < q; ++t) {
-    ps_[sz(t)] = p[sz(idx_[sz(t)])];
-    ws_[sz(t)] = w[sz(idx_[sz(t)])];
-    wpre_[sz(t) + 1] = wpre_[sz(t)] + ws_[sz(t)];
-    ppre_[sz(t) + 1] = ppre_[sz(t)] + ps_[sz(t)];
+    profit_[sz(t)] = p[sz(order_[sz(t)])];
+    weight_[sz(t)] = w[sz(order_[sz(t)])];
+    weight_prefix_[sz(t) + 1] = weight_prefix_[sz(t)] + weight_[sz(t)];
+    profit_prefix_[sz(t) + 1] = profit_prefix_[sz(t)] + profit_[sz(t)];
   }
   // the fractional term in 64 bits when profit x residual cannot overflow
   std::int64_t pmax = 0;
-  for (std::int64_t v : ps_) pmax = std::max(pmax, v);
+  for (std::int64_t v : profit_) pmax = std::max(pmax, v);
   narrow_ = pmax < (std::int64_t{1} << 31) && cap < (std::int64_t{1} << 31);
-  cap_ = cap;
-  best_ = 0;
-  cur_.clear();
-  best_set_.clear();
+  capacity_ = cap;
+  best_value_ = 0;
+  path_.clear();
+  best_path_.clear();
   // the search first, cut short where a DP over capacity would cost less (items of nearly
   // equal efficiency, as the lagrangian's reduced profits often are, make the Dantzig bound
   // weak and the search long): after dp_cost / dfs_share nodes (the knapsack search's
@@ -172,57 +173,60 @@ bool SmallKnapsack::solve(const std::vector<std::int64_t>& p, const std::vector<
   budget_ = dp_ok ? std::min(budget, std::max<std::int64_t>(256, dp_cost / dfs_share)) : budget;
   selected.clear();
   if (dfs(0, 0, 0)) {
-    value = best_;
-    for (int t : best_set_) selected.push_back(idx_[sz(t)]);
+    value = best_value_;
+    for (int t : best_path_) selected.push_back(order_[sz(t)]);
     return true;
   }
   if (!dp_ok) return false;
-  // f[r]: best profit within capacity r, chosen[r] the items (bit t: item t of ps_)
-  f_.assign(static_cast<std::size_t>(cap) + 1, 0);
-  chosen_.assign(static_cast<std::size_t>(cap) + 1, 0);
+  // best_within_[r]: best profit within capacity r, chosen_within_[r] its items (bit t: item t of
+  // profit_)
+  best_within_.assign(static_cast<std::size_t>(cap) + 1, 0);
+  chosen_within_.assign(static_cast<std::size_t>(cap) + 1, 0);
   for (int t = 0; t < q; ++t) {
-    const std::int64_t wt = ws_[sz(t)], pt = ps_[sz(t)];
+    const std::int64_t wt = weight_[sz(t)], pt = profit_[sz(t)];
     for (std::int64_t r = cap; r >= wt; --r) {
       const auto ri = static_cast<std::size_t>(r), si = static_cast<std::size_t>(r - wt);
-      if (f_[si] + pt > f_[ri]) {
-        f_[ri] = f_[si] + pt;
-        chosen_[ri] = chosen_[si] | (std::uint64_t{1} << t);
+      if (best_within_[si] + pt > best_within_[ri]) {
+        best_within_[ri] = best_within_[si] + pt;
+        chosen_within_[ri] = chosen_within_[si] | (std::uint64_t{1} << t);
       }
     }
   }
   const auto top = static_cast<std::size_t>(cap);
-  value = f_[top];
+  value = best_within_[top];
   for (int t = 0; t < q; ++t) {
-    if ((chosen_[top] >> t) & 1ULL) selected.push_back(idx_[sz(t)]);
+    if ((chosen_within_[top] >> t) & 1ULL) selected.push_back(order_[sz(t)]);
   }
   return true;
 }
 
 bool SmallKnapsack::dfs(int t, std::int64_t cw, std::int64_t cp) {
-  if (cp > best_) {
-    best_ = cp;
-    best_set_ = cur_;
+  if (cp > best_value_) {
+    best_value_ = cp;
+    best_path_ = path_;
   }
-  const int q = static_cast<int>(ps_.size());
+  const int q = static_cast<int>(profit_.size());
   if (t == q) return true;
   // Dantzig bound of the rest: items t.. are all undecided, so the break item is found on
   // the prefix sums (the last position b with wpre[b] - wpre[t] <= residual)
-  const std::int64_t rw = cap_ - cw;
-  const auto first = wpre_.begin() + t;
-  const auto it = std::upper_bound(first, wpre_.end(), *first + rw);
-  const int b = static_cast<int>(it - wpre_.begin()) - 1;  // items t..b-1 fit whole
-  std::int64_t ub = cp + ppre_[sz(b)] - ppre_[sz(t)];
+  const std::int64_t rw = capacity_ - cw;
+  const auto first = weight_prefix_.begin() + t;
+  const auto it = std::upper_bound(first, weight_prefix_.end(), *first + rw);
+  const int b = static_cast<int>(it - weight_prefix_.begin()) - 1;  // items t..b-1 fit whole
+  std::int64_t ub = cp + profit_prefix_[sz(b)] - profit_prefix_[sz(t)];
   if (b < q) {
-    const std::int64_t left = rw - (wpre_[sz(b)] - wpre_[sz(t)]);
-    ub += narrow_ ? ps_[sz(b)] * left / ws_[sz(b)]
-                  : static_cast<std::int64_t>(static_cast<i128>(ps_[sz(b)]) * left / ws_[sz(b)]);
+    const std::int64_t left = rw - (weight_prefix_[sz(b)] - weight_prefix_[sz(t)]);
+    ub +=
+        narrow_
+            ? profit_[sz(b)] * left / weight_[sz(b)]
+            : static_cast<std::int64_t>(static_cast<i128>(profit_[sz(b)]) * left / weight_[sz(b)]);
   }
-  if (ub <= best_) return true;
+  if (ub <= best_value_) return true;
   if (--budget_ < 0) return false;
-  if (ws_[sz(t)] <= rw) {
-    cur_.push_back(t);
-    if (!dfs(t + 1, cw + ws_[sz(t)], cp + ps_[sz(t)])) return false;
-    cur_.pop_back();
+  if (weight_[sz(t)] <= rw) {
+    path_.push_back(t);
+    if (!dfs(t + 1, cw + weight_[sz(t)], cp + profit_[sz(t)])) return false;
+    path_.pop_back();
   }
   return dfs(t + 1, cw, cp);
 }

@@ -36,20 +36,20 @@ void fill_subset_sum(const std::vector<std::int64_t>& wt, const std::vector<int>
 class SmallKnapsack {
  public:
   bool solve(const std::vector<std::int64_t>& p, const std::vector<std::int64_t>& w,
-             std::int64_t cap, std::int64_t budget, std::int64_t& value,
-             std::vector<int>& selected, std::int64_t dfs_share = 16);
+             std::int64_t cap, std::int64_t budget, std::int64_t& value, std::vector<int>& selected,
+             std::int64_t dfs_share = 16);
 
  private:
   bool dfs(int t, std::int64_t cw, std::int64_t cp);
 
-  std::vector<int> idx_, cur_, best_set_;
-  std::vector<std::int64_t> ps_, ws_;
-  std::vector<std::int64_t> wpre_, ppre_;  // prefix sums of ws_ and ps_
+  std::vector<int> order_, path_, best_path_;
+  std::vector<std::int64_t> profit_, weight_;
+  std::vector<std::int64_t> weight_prefix_, profit_prefix_;  // prefix sums of weight_ and profit_
   bool narrow_ = true;
   static constexpr std::int64_t kDpBudget = 1 << 20;  // cells of the DP fallback
-  std::vector<std::int64_t> f_;
-  std::vector<std::uint64_t> chosen_;
-  std::int64_t cap_ = 0, budget_ = 0, best_ = 0;
+  std::vector<std::int64_t> best_within_;
+  std::vector<std::uint64_t> chosen_within_;
+  std::int64_t capacity_ = 0, budget_ = 0, best_value_ = 0;
 };
 
 }  // namespace dta::solvers::mkp_internal

@@ -21,74 +21,78 @@
 namespace dta::solvers::mkp_internal {
 
 void Search::reduce_items(std::int64_t bound) {
-  if (brk_ < 0 || bound <= best_value) return;
-  const std::int64_t pb = c_.p[sz(brk_)], wb = c_.w[sz(brk_)];
+  if (break_.item < 0 || bound <= incumbent.value) return;
+  const std::int64_t pb = core_.profit[sz(break_.item)], wb = core_.weight[sz(break_.item)];
   // x_i = 1 for an item past the break item: the Dantzig bound drops by w_i e - p_i
   // (e = pb / wb); below best + 1 the item cannot be in a better solution
   bool past = false;
   std::size_t kept = 0;
-  for (std::size_t q = 0; q < rem_.size(); ++q) {
-    const int i = rem_[q];
-    if (i == brk_) past = true;
+  for (std::size_t q = 0; q < node_.open_items.size(); ++q) {
+    const int i = node_.open_items[q];
+    if (i == break_.item) past = true;
     bool drop = false;
-    if (past && i != brk_) {
+    if (past && i != break_.item) {
       const i128 lhs =
-          static_cast<i128>(value_ + brk_psum_ + c_.p[sz(i)] - best_value - 1) * wb +
-          static_cast<i128>(brk_cap_ - brk_wsum_ - c_.w[sz(i)]) * pb;
+          static_cast<i128>(path_.value + break_.profit_before + core_.profit[sz(i)] -
+                            incumbent.value - 1) *
+              wb +
+          static_cast<i128>(break_.capacity - break_.weight_before - core_.weight[sz(i)]) * pb;
       drop = lhs < 0;
     }
     if (drop) {
-      used_[sz(i)] = 1;
-      trail_.push_back(i);
+      path_.decided[sz(i)] = 1;
+      path_.reduced_trail.push_back(i);
     } else {
-      rem_[kept++] = i;
+      node_.open_items[kept++] = i;
     }
   }
-  rem_.resize(kept);
+  node_.open_items.resize(kept);
 }
 
 int Search::first_open_position() const {
-  for (int t = 0; t < c_.m; ++t) {
-    const int j = kord_[sz(t)];
-    if (res_[sz(j)] == 0) continue;
-    for (int i : rem_) {
-      if (may_enter(i, j) && c_.w[sz(i)] <= res_[sz(j)]) return t;
+  for (int t = 0; t < core_.m; ++t) {
+    const int j = knapsacks_.by_capacity[sz(t)];
+    if (path_.residual[sz(j)] == 0) continue;
+    for (int i : node_.open_items) {
+      if (may_enter(i, j) && core_.weight[sz(i)] <= path_.residual[sz(j)]) return t;
     }
   }
-  return c_.m;
+  return core_.m;
 }
 
 void Search::run_knapsacks() {
-  struct KFrame {
-    int item = 0;            // branched on: into knapsack `bin`, then out of it
-    int bin = 0;             // the knapsack
-    int next_from = 0;       // from_ of the item in the second child
-    int saved_from = 0;      // its from_ before
-    int stage = 0;           // 0: first child next, 1: second child next, 2: done
-    std::size_t trail = 0;   // trail_ size before this node's reductions
-    std::int64_t bound = 0;  // bound of this node
-    int position = 0;        // the knapsack's position in kord_
-    std::vector<std::int64_t> lam;  // lagrangian multipliers reached here (may be empty)
-    LrCache cache;                  // its lagrangian knapsacks (when evaluated in one iteration)
-    Surrogate sur;                  // its surrogate knapsack (when solved)
+  struct KnapsackFrame {
+    int item = 0;  // branched on: into `knapsack`, then out of it
+    int knapsack = 0;
+    int position_when_out = 0;     // path_.first_position of the item in the second child
+    int saved_first_position = 0;  // its path_.first_position before
+    int stage = 0;                 // 0: first child next, 1: second child next, 2: done
+    std::size_t trail_size = 0;    // path_.reduced_trail size before this node's reductions
+    std::int64_t bound = 0;        // bound of this node
+    int position = 0;              // the knapsack's position in knapsacks_.by_capacity
+    std::vector<std::int64_t> multipliers;  // lagrangian multipliers reached here (may be empty)
+    LagrangianCache cache;        // its lagrangian knapsacks (when evaluated in one iteration)
+    SurrogateKnapsack surrogate;  // its surrogate knapsack (when solved)
     // the best filling of the knapsack alone its item was picked from, when the item leads it
     std::vector<int> filling;
   };
-  std::vector<KFrame> st;
+  std::vector<KnapsackFrame> frames;
   // the exchange of closed_filling_dominated (below), decided at once when the deepest frame's
   // item b would go into its knapsack j while an item i as heavy and at least as profitable
   // was kept out of j on the path: i fits in place of b whatever else j takes
-  auto into_dominated = [&](const std::vector<KFrame>& path) {
-    const KFrame& fb = path.back();
+  auto into_dominated = [&](const std::vector<KnapsackFrame>& path) {
+    const KnapsackFrame& fb = path.back();
     const int b = fb.item;
-    const int j = fb.bin;
+    const int j = fb.knapsack;
     for (std::size_t a = 0; a + 1 < path.size(); ++a) {
-      if (path[a].bin != j || path[a].stage != 2) continue;
+      if (path[a].knapsack != j || path[a].stage != 2) continue;
       const int i = path[a].item;
-      if (c_.w[sz(i)] != c_.w[sz(b)] || c_.p[sz(i)] < c_.p[sz(b)]) continue;
+      if (core_.weight[sz(i)] != core_.weight[sz(b)] || core_.profit[sz(i)] < core_.profit[sz(b)])
+        continue;
       bool movable = true;
-      for (int k = 0; k < c_.m && movable; ++k) {
-        if (kpos_[sz(k)] > fb.position && c_.allowed(i, k) && !c_.allowed(b, k)) movable = false;
+      for (int k = 0; k < core_.m && movable; ++k) {
+        if (knapsacks_.position[sz(k)] > fb.position && core_.allowed(i, k) && !core_.allowed(b, k))
+          movable = false;
       }
       if (movable) return true;
     }
@@ -102,31 +106,35 @@ void Search::run_knapsacks() {
   // nowhere): S' is feasible (b may go wherever i may: checked), worth at least S, and in the
   // first child of i's frame, searched before. No item, or a pair of items put in after i's
   // frame, is tried in place of b too.
-  auto closed_filling_dominated = [&](const std::vector<KFrame>& path, int end) {
+  auto closed_filling_dominated = [&](const std::vector<KnapsackFrame>& path, int end) {
     const std::size_t d = path.size();
     for (int q = path.back().position; q < end; ++q) {
-      const int j = kord_[sz(q)];
+      const int j = knapsacks_.by_capacity[sz(q)];
       for (std::size_t a = 0; a < d; ++a) {
-        if (path[a].bin != j || path[a].stage != 2) continue;
+        if (path[a].knapsack != j || path[a].stage != 2) continue;
         const int i = path[a].item;
         auto exchangeable = [&](std::int64_t w, std::int64_t p, int b1, int b2) {
-          if (w > c_.w[sz(i)] || p > c_.p[sz(i)] || res_[sz(j)] + w < c_.w[sz(i)]) return false;
-          for (int k = 0; k < c_.m && b1 >= 0; ++k) {
-            if (kpos_[sz(k)] < end || !c_.allowed(i, k)) continue;
-            if (!c_.allowed(b1, k) || (b2 >= 0 && !c_.allowed(b2, k))) return false;
+          if (w > core_.weight[sz(i)] || p > core_.profit[sz(i)] ||
+              path_.residual[sz(j)] + w < core_.weight[sz(i)])
+            return false;
+          for (int k = 0; k < core_.m && b1 >= 0; ++k) {
+            if (knapsacks_.position[sz(k)] < end || !core_.allowed(i, k)) continue;
+            if (!core_.allowed(b1, k) || (b2 >= 0 && !core_.allowed(b2, k))) return false;
           }
           return true;
         };
         // (no b at all: i fits the residual j is closed with, and moves there)
         if (exchangeable(0, 0, -1, -1)) return true;
         for (std::size_t e = a + 1; e < d; ++e) {
-          if (path[e].bin != j || path[e].stage != 1) continue;
+          if (path[e].knapsack != j || path[e].stage != 1) continue;
           const int b = path[e].item;
-          if (exchangeable(c_.w[sz(b)], c_.p[sz(b)], b, -1)) return true;
+          if (exchangeable(core_.weight[sz(b)], core_.profit[sz(b)], b, -1)) return true;
           for (std::size_t g = e + 1; g < d; ++g) {
-            if (path[g].bin != j || path[g].stage != 1) continue;
+            if (path[g].knapsack != j || path[g].stage != 1) continue;
             const int b2 = path[g].item;
-            if (exchangeable(c_.w[sz(b)] + c_.w[sz(b2)], c_.p[sz(b)] + c_.p[sz(b2)], b, b2)) return true;
+            if (exchangeable(core_.weight[sz(b)] + core_.weight[sz(b2)],
+                             core_.profit[sz(b)] + core_.profit[sz(b2)], b, b2))
+              return true;
           }
         }
       }
@@ -137,35 +145,38 @@ void Search::run_knapsacks() {
   KnapsackInstance kp;
   // evaluate the node of the current state; push it if it must be branched on
   auto open = [&](std::int64_t parent_bound) {
-    parent_lam_ = st.empty() ? nullptr : &st.back().lam;
-    parent_cache_ = st.empty() ? nullptr : &st.back().cache;
-    parent_sur_ = st.empty() ? nullptr : &st.back().sur;
+    lagrangian_.parent_multipliers = frames.empty() ? nullptr : &frames.back().multipliers;
+    lagrangian_.parent_cache = frames.empty() ? nullptr : &frames.back().cache;
+    surrogate_.parent = frames.empty() ? nullptr : &frames.back().surrogate;
     const std::int64_t b = std::min(parent_bound, evaluate(0));
-    parent_sur_ = nullptr;
-    if (b <= best_value || rem_.empty()) return;
-    KFrame f;
-    f.trail = trail_.size();
+    surrogate_.parent = nullptr;
+    if (b <= incumbent.value || node_.open_items.empty()) return;
+    KnapsackFrame f;
+    f.trail_size = path_.reduced_trail.size();
     f.bound = b;
-    if (lr_enabled_ && !lam_.empty()) f.lam = lam_;
-    if (lr_enabled_ && lr_cached_ && lr_valid_) f.cache = std::move(cache_out_);
-    if (sur_out_.valid) f.sur = std::move(sur_out_);
-    sur_out_.valid = false;
-    lam_.clear();
+    if (lagrangian_.enabled && !lagrangian_.multipliers.empty())
+      f.multipliers = lagrangian_.multipliers;
+    if (lagrangian_.enabled && lagrangian_.cached && lagrangian_.valid)
+      f.cache = std::move(lagrangian_.cache);
+    if (surrogate_.current.valid) f.surrogate = std::move(surrogate_.current);
+    surrogate_.current.valid = false;
+    lagrangian_.multipliers.clear();
     reduce_items(b);
     const int t = first_open_position();
     // the knapsacks closed since the parent's (positions from the parent's up to t): a closed
     // filling that an item left out of it would improve is dominated, and so is the subtree
-    const bool dominated = opt_.dominance && !st.empty() && t > st.back().position &&
-                           closed_filling_dominated(st, std::min(t, c_.m));
-    if (t >= c_.m || dominated) {
+    const bool dominated = options_.dominance && !frames.empty() && t > frames.back().position &&
+                           closed_filling_dominated(frames, std::min(t, core_.m));
+    if (t >= core_.m || dominated) {
       // (or every item left was reduced away: the incumbent is the best of this subtree)
-      if (!dominated) consider(bin_, value_);
-      for (std::size_t q = f.trail; q < trail_.size(); ++q) used_[sz(trail_[q])] = 0;
-      trail_.resize(f.trail);
+      if (!dominated) consider(path_.bin_of_item, path_.value);
+      for (std::size_t q = f.trail_size; q < path_.reduced_trail.size(); ++q)
+        path_.decided[sz(path_.reduced_trail[q])] = 0;
+      path_.reduced_trail.resize(f.trail_size);
       return;
     }
     f.position = t;
-    const int j = kord_[sz(t)];
+    const int j = knapsacks_.by_capacity[sz(t)];
     // the item to branch on: the most efficient one of the best filling of knapsack j alone
     // that may enter j. That filling ignores the root's reduced-cost fixing (which closes
     // pairs, not items, and so would change the order the search meets the solutions in: the
@@ -175,13 +186,14 @@ void Search::run_knapsacks() {
     // (the first child of a frame of j whose item led its filling: the rest of that filling is
     // the best filling here, as in the lagrangian's reuse, while its items are all still
     // candidates of j)
-    std::vector<int> filling;  // the first pass's filling, in rem_'s order
-    if (!st.empty() && st.back().stage == 1 && st.back().bin == j && !st.back().filling.empty()) {
-      const std::vector<int>& pf = st.back().filling;
+    std::vector<int> filling;  // the first pass's filling, in node_.open_items's order
+    if (!frames.empty() && frames.back().stage == 1 && frames.back().knapsack == j &&
+        !frames.back().filling.empty()) {
+      const std::vector<int>& pf = frames.back().filling;
       bool still = true;
       for (std::size_t q = 1; q < pf.size() && still; ++q) {
-        still = !used_[sz(pf[q])] && may_enter_unfixed(pf[q], j) &&
-                std::binary_search(rem_.begin(), rem_.end(), pf[q]);
+        still = !path_.decided[sz(pf[q])] && may_enter_unfixed(pf[q], j) &&
+                std::binary_search(node_.open_items.begin(), node_.open_items.end(), pf[q]);
       }
       if (still) {
         filling.assign(pf.begin() + 1, pf.end());
@@ -195,26 +207,26 @@ void Search::run_knapsacks() {
     }
     for (int pass = filling.empty() ? 0 : 1; pass < 2 && pick < 0; ++pass) {
       const bool open_only = pass == 1;
-      if (open_only && fixed_out_.empty()) break;
+      if (open_only && columns_.closed_pairs.empty()) break;
       kp.profits.clear();
       kp.weights.clear();
-      kp.capacity = res_[sz(j)];
+      kp.capacity = path_.residual[sz(j)];
       items.clear();
-      for (int i : rem_) {
+      for (int i : node_.open_items) {
         const bool may = open_only ? may_enter(i, j) : may_enter_unfixed(i, j);
-        if (may && c_.w[sz(i)] <= kp.capacity) {
-          kp.profits.push_back(c_.p[sz(i)]);
-          kp.weights.push_back(c_.w[sz(i)]);
+        if (may && core_.weight[sz(i)] <= kp.capacity) {
+          kp.profits.push_back(core_.profit[sz(i)]);
+          kp.weights.push_back(core_.weight[sz(i)]);
           items.push_back(i);
         }
       }
       if (items.empty()) continue;
       best_filling(kp);
-      std::sort(kp_sel_.begin(), kp_sel_.end());
+      std::sort(filling_.begin(), filling_.end());
       if (!open_only) {
-        for (int q : kp_sel_) filling.push_back(items[sz(q)]);
+        for (int q : filling_) filling.push_back(items[sz(q)]);
       }
-      for (int q : kp_sel_) {
+      for (int q : filling_) {
         if (may_enter(items[sz(q)], j)) {
           pick = items[sz(q)];
           break;
@@ -223,56 +235,60 @@ void Search::run_knapsacks() {
     }
     if (pick < 0) {
       // (an empty filling: the most efficient item that may enter j)
-      for (int i : rem_) {
-        if (may_enter(i, j) && c_.w[sz(i)] <= res_[sz(j)]) {
+      for (int i : node_.open_items) {
+        if (may_enter(i, j) && core_.weight[sz(i)] <= path_.residual[sz(j)]) {
           pick = i;
           break;
         }
       }
     }
     f.item = pick;
-    f.bin = j;
+    f.knapsack = j;
     if (!filling.empty() && filling.front() == pick) f.filling = std::move(filling);
-    f.saved_from = from_[sz(pick)];
+    f.saved_first_position = path_.first_position[sz(pick)];
     // symmetry: when j and the knapsacks after it are empty twins (same capacity, same allowed
     // items) and no item is excluded from part of that run, leaving the item out of j leaves
     // it out of all of them (a solution with it in a twin is a solution with it in j)
     int e = t;
-    if (opt_.symmetry && res_[sz(j)] == c_.cap[sz(j)]) {
-      while (e + 1 < c_.m) {
-        const int j2 = kord_[sz(e + 1)];
-        if (c_.bin_class[sz(j2)] != c_.bin_class[sz(j)] || c_.cap[sz(j2)] != c_.cap[sz(j)] ||
-            res_[sz(j2)] != c_.cap[sz(j2)])
+    if (options_.symmetry && path_.residual[sz(j)] == core_.capacity[sz(j)]) {
+      while (e + 1 < core_.m) {
+        const int j2 = knapsacks_.by_capacity[sz(e + 1)];
+        if (core_.knapsack_class[sz(j2)] != core_.knapsack_class[sz(j)] ||
+            core_.capacity[sz(j2)] != core_.capacity[sz(j)] ||
+            path_.residual[sz(j2)] != core_.capacity[sz(j2)])
           break;
         ++e;
       }
-      for (int i = 0; i < c_.n && e > t; ++i) {
-        if (!used_[sz(i)] && from_[sz(i)] > t && from_[sz(i)] <= e) e = t;
+      for (int i = 0; i < core_.n && e > t; ++i) {
+        if (!path_.decided[sz(i)] && path_.first_position[sz(i)] > t &&
+            path_.first_position[sz(i)] <= e)
+          e = t;
       }
     }
-    f.next_from = e + 1;
-    st.push_back(std::move(f));
+    f.position_when_out = e + 1;
+    frames.push_back(std::move(f));
   };
 
   open(kInf);
-  const std::int64_t root_bound = st.empty() ? best_value : st.front().bound;
-  while (!st.empty()) {
-    KFrame& f = st.back();
+  const std::int64_t root_bound = frames.empty() ? incumbent.value : frames.front().bound;
+  while (!frames.empty()) {
+    KnapsackFrame& f = frames.back();
     const int i = f.item;
     if (f.stage == 1) {
       // undo the first child
-      used_[sz(i)] = 0;
-      bin_[sz(i)] = -1;
-      res_[sz(f.bin)] += c_.w[sz(i)];
-      value_ -= c_.p[sz(i)];
+      path_.decided[sz(i)] = 0;
+      path_.bin_of_item[sz(i)] = -1;
+      path_.residual[sz(f.knapsack)] += core_.weight[sz(i)];
+      path_.value -= core_.profit[sz(i)];
     } else if (f.stage == 2) {
-      from_[sz(i)] = f.saved_from;
-      for (std::size_t q = f.trail; q < trail_.size(); ++q) used_[sz(trail_[q])] = 0;
-      trail_.resize(f.trail);
-      st.pop_back();
+      path_.first_position[sz(i)] = f.saved_first_position;
+      for (std::size_t q = f.trail_size; q < path_.reduced_trail.size(); ++q)
+        path_.decided[sz(path_.reduced_trail[q])] = 0;
+      path_.reduced_trail.resize(f.trail_size);
+      frames.pop_back();
       continue;
     }
-    if (f.bound <= best_value) {
+    if (f.bound <= incumbent.value) {
       f.stage = 2;
       continue;
     }
@@ -282,34 +298,35 @@ void Search::run_knapsacks() {
     }
     ++nodes;
     const std::int64_t bound = f.bound;
-    if (f.stage == 0 && opt_.dominance && into_dominated(st)) {
+    if (f.stage == 0 && options_.dominance && into_dominated(frames)) {
       // the first child is matched by the first child of an earlier frame: straight to the
       // second
       f.stage = 2;
-      from_[sz(i)] = f.next_from;
+      path_.first_position[sz(i)] = f.position_when_out;
       open(bound);
       continue;
     }
     if (f.stage == 0) {
       f.stage = 1;
-      used_[sz(i)] = 1;
-      bin_[sz(i)] = f.bin;
-      res_[sz(f.bin)] -= c_.w[sz(i)];
-      value_ += c_.p[sz(i)];
+      path_.decided[sz(i)] = 1;
+      path_.bin_of_item[sz(i)] = f.knapsack;
+      path_.residual[sz(f.knapsack)] -= core_.weight[sz(i)];
+      path_.value += core_.profit[sz(i)];
     } else {
       f.stage = 2;
-      from_[sz(i)] = f.next_from;
+      path_.first_position[sz(i)] = f.position_when_out;
     }
-    open(bound);  // may reallocate st: f is not used after this
+    open(bound);  // may reallocate frames: f is not used after this
   }
-  upper_bound = best_value;
+  upper_bound = incumbent.value;
   if (!complete) {
     // open subtrees: the second child of every frame still in its first child, and the node
     // being worked on (the deepest frame)
-    for (std::size_t d = 0; d < st.size(); ++d) {
-      if (st[d].stage <= 1 || d + 1 == st.size()) upper_bound = std::max(upper_bound, st[d].bound);
+    for (std::size_t d = 0; d < frames.size(); ++d) {
+      if (frames[d].stage <= 1 || d + 1 == frames.size())
+        upper_bound = std::max(upper_bound, frames[d].bound);
     }
-    upper_bound = std::min(upper_bound, std::max(root_bound, best_value));
+    upper_bound = std::min(upper_bound, std::max(root_bound, incumbent.value));
   }
 }
 
