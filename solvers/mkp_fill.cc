@@ -165,9 +165,8 @@ bool SmallKnapsack::solve(const std::vector<std::int64_t>& p, const std::vector<
   // the search first, cut short where a DP over capacity would cost less (items of nearly
   // equal efficiency, as the lagrangian's reduced profits often are, make the Dantzig bound
   // weak and the search long): after dp_cost / dfs_share nodes (the knapsack search's
-  // lagrangian passes 256: at 16 the search took 45 % of the processor time of the inverse
-  // strongly correlated n = 100, m = 10 instances, mostly to fail; bin completion keeps 16,
-  // its few-item knapsacks are 1.5 times slower in all at 256)
+  // lagrangian passes 256, where the search mostly fails on inverse strongly correlated
+  // items; bin completion passes 16, its few-item knapsacks are solved sooner by the search)
   const std::int64_t dp_cost = static_cast<std::int64_t>(q) * (cap + 1);
   const bool dp_ok = q <= 64 && dp_cost <= kDpBudget;
   budget_ = dp_ok ? std::min(budget, std::max<std::int64_t>(256, dp_cost / dfs_share)) : budget;

@@ -91,8 +91,9 @@ std::int64_t Search::evaluate(int k) {
   }
   // below the root of the knapsack search, after a converged column generation, the
   // lagrangian at the parent's multipliers goes first: it reuses most of the parent's knapsack
-  // solutions and is the strongest bound there (on iscor m = 10, n = 100 it closed most nodes
-  // the surrogate left open), so the surrogate and its split run only where it fails
+  // solutions and is the strongest bound there (on inverse strongly correlated items it
+  // closes most nodes the surrogate leaves open), so the surrogate and its split run only
+  // where it fails
   std::int64_t lr_first = kInf;
   if (knapsack_search_ && lagrangian_.enabled && columns_.converged &&
       lagrangian_.parent_multipliers != nullptr && !lagrangian_.parent_multipliers->empty() &&
@@ -174,7 +175,7 @@ std::int64_t Search::evaluate(int k) {
         ko.time_limit_seconds = std::max(1e-3, options_.time_limit_seconds - seconds_since(start_));
       }
       // (only a surrogate worth more than the incumbent keeps the node open: the core search
-      // drops the rest; 4x faster on iscor m = 10, n = 100 dissimilar seed 5)
+      // drops the rest)
       ko.cutoff = incumbent.value - path_.value;
       const KnapsackResult kr = solve_knapsack(kp, ko);
       surrogate_.current.valid = true;
@@ -191,8 +192,8 @@ std::int64_t Search::evaluate(int k) {
   bound = std::min(bound, lr_first);
   // the split, in the knapsack search while it pays: after a split that neither placed the
   // whole surrogate nor improved the incumbent the next one waits twice as many nodes (up to
-  // 64), after one that did the next node splits again (on iscor m = 10, n = 100 dissimilar
-  // seed 5 it ran at 125,000 nodes and never succeeded, at 40 % of the time)
+  // 64), after one that did the next node splits again (deep in the search of inverse
+  // strongly correlated items it rarely places everything, and costs much of a node)
   if (options_.bound_and_bound && (!knapsack_search_ || nodes <= 1 || split_.backoff.due())) {
     const std::int64_t before = incumbent.value;
     // bound and bound: split the surrogate solution into the knapsacks
@@ -229,8 +230,8 @@ std::int64_t Search::evaluate(int k) {
     if (!columns_.closed_pairs.empty()) return std::min(bound, evaluate(k));
   }
   // the fill-count bound (knapsack search only; dropped when 64 tries gained nothing, and like
-  // the split waiting twice as many nodes after each try that did not close its node: on
-  // iscor m = 10, n = 100 dissimilar seed 5, after the lagrangian, it closed 31 of 60,000)
+  // the split waiting twice as many nodes after each try that did not close its node: below
+  // the root, after the lagrangian, it rarely closes one)
   if (knapsack_search_ && options_.count_bound && count_bound_.useful &&
       (nodes <= 1 || count_bound_.backoff.due())) {
     count_bound_.candidates.resize(sz(core_.m));
@@ -243,9 +244,8 @@ std::int64_t Search::evaluate(int k) {
       }
     }
     // (the deficit refinement at the root only, where closing the gap ends the search, and not
-    // after a converged column generation: on iscor m = 10, n = 100, seeds 1-30, it closed one
-    // more root there but cost 20 % of a typical root; without it the median time of the
-    // dissimilar cell fell from 0.22 to 0.17 s, with the same instances proven)
+    // after a converged column generation, whose bound it rarely improves at a fifth of the
+    // root's cost)
     const std::int64_t cb = fill_count_bound(
         core_.weight, core_.profit, node_.open_items, count_bound_.candidates, path_.residual,
         node_.reachable_fill, cap_sum, incumbent.value - path_.value, 1 << 18,
