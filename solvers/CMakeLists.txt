@@ -2,6 +2,8 @@
 # Knows nothing of robots; may include model's header-only random numbers, never links dta_model.
 add_library(dta_solvers STATIC
   knapsack.cc
+  knapsack_dp.cc
+  knapsack_core.cc
   instance_generator.cc
   instance_io.cc
   assignment.cc
