@@ -39,7 +39,7 @@ if(DTA_BUILD_TESTS)
       lp_bound_test.cc
       assignment_io_test.cc
     LIBS dta_solvers)
-  dta_add_test(mkp_test SOURCES mkp_test.cc mkp_dw_test.cc LIBS dta_solvers)
+  dta_add_test(mkp_test SOURCES mkp_test.cc mkp_dw_test.cc mkp_dw_fixing_test.cc LIBS dta_solvers)
   dta_add_test(gap_route_test SOURCES gap_test.cc route_dp_test.cc LIBS dta_solvers)
 endif()
 
