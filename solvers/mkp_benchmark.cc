@@ -1,4 +1,4 @@
-// Speed of the exact 0-1 multiple knapsack solver on the two regimes of issue 5.
+// Speed of the exact 0-1 multiple knapsack solver on its regimes (many, few items per knapsack).
 //
 // Google Benchmark cases (one instance per case, seed 1):
 //   mkp_benchmark --benchmark_filter=Many    regime (a): many items per knapsack
@@ -197,7 +197,7 @@ int run_grid(const std::string& which, int seeds, double time_limit, const GridF
 constexpr const char* kUsage =
     "mkp_benchmark: Google Benchmark cases (--benchmark_filter=Many|Few, the flags below), or\n"
     "a table of median and max times per cell over seeds (--grid=...):\n"
-    "  --grid=many|few      the many-items or the few-items grid of issue 5\n"
+    "  --grid=many|few      the many-items or the few-items grid\n"
     "  --seeds=K            seeds 1..K per cell (10 for many, 3 for few)\n"
     "  --time-limit=S       wall seconds per instance (60)\n"
     "  --class=C --cap=sim|dis --n=N --m=M   only the cells that match\n"

@@ -6,7 +6,7 @@
 // The multipliers come from a projected subgradient (Polyak steps) or, at the root of the
 // knapsack search, from the column generation of mkp_dw.h, whose LP bound is the best UB; its
 // reduced-cost fixing closes pairs (i, j) that no solution better than the incumbent uses.
-// Profits are scaled by lagrangian scale (16) to keep the multipliers integral.
+// Profits are scaled by LagrangianState::scale (16) so that the multipliers stay integers.
 #include <algorithm>
 #include <cmath>
 
