@@ -1,13 +1,14 @@
 // Bin completion (Fukunaga & Korf 2007) for multiple knapsacks that hold few items: the
 // knapsacks are filled one at a time, smallest first, each with a maximal subset of the items
 // left. Maximal: an item that still fits could be added, which no optimum needs to refuse.
-// Undominated: if one item of the subset can be replaced by a heavier, more profitable item
-// outside it (or two items by one) that is allowed in the knapsacks left wherever it is, the
-// exchange maps every completion onto one at least as good with the other subset, so the
-// dominated subset is not generated. Subsets whose lagrangian reduced profit cannot lift the
-// node's bound above the incumbent are not generated either; the last knapsack is a single
-// 0-1 knapsack, and a state (items used, knapsacks done) already searched with at least the
-// same profit is not searched again (which also removes the symmetry of equal knapsacks).
+// Undominated: if one item a of the subset can be replaced by an item e outside it that is at
+// least as heavy (and still fits), at least as profitable and allowed in no later knapsack a
+// is not (or two items by one such item), exchanging them maps every completion onto one at
+// least as good with the other subset, so the dominated subset is not generated. Subsets whose
+// lagrangian reduced profit cannot lift the node's bound above the incumbent are not generated
+// either; the last knapsack is a single 0-1 knapsack, and a state (items used, knapsacks done)
+// already searched with at least the same profit is not searched again (which also removes the
+// symmetry of equal knapsacks).
 #include <algorithm>
 #include <numeric>
 

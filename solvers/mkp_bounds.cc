@@ -2,7 +2,8 @@
 // refinements (see mkp_bounds.h for the argument), and the public bounds of solvers/mkp.h on
 // a whole instance: the surrogate relaxation (one 0-1 knapsack of all items that fit
 // somewhere, capacity sum_j c_j: every MKP solution is a solution of it), the fill-count bound,
-// and the LP relaxation (the Dantzig bound of that single knapsack).
+// and the LP relaxation without restrictions (the Dantzig bound of the single knapsack of all
+// items with capacity sum_j c_j).
 #include "solvers/mkp_bounds.h"
 
 #include <algorithm>
