@@ -2,6 +2,8 @@
 # Knows nothing of robots; may include model's header-only random numbers, never links dta_model.
 add_library(dta_solvers STATIC
   knapsack.cc
+  knapsack_dp.cc
+  knapsack_core.cc
   instance_generator.cc
   instance_io.cc
   assignment.cc
@@ -9,6 +11,14 @@ add_library(dta_solvers STATIC
   lp_bound.cc
   assignment_io.cc
   mkp.cc
+  mkp_core.cc
+  mkp_fill.cc
+  mkp_bounds.cc
+  mkp_heuristics.cc
+  mkp_search.cc
+  mkp_lagrangian.cc
+  mkp_knapsack_search.cc
+  mkp_bin_completion.cc
   mkp_dw.cc
   gap.cc
   route_dp.cc
@@ -29,7 +39,7 @@ if(DTA_BUILD_TESTS)
       lp_bound_test.cc
       assignment_io_test.cc
     LIBS dta_solvers)
-  dta_add_test(mkp_test SOURCES mkp_test.cc mkp_dw_test.cc LIBS dta_solvers)
+  dta_add_test(mkp_test SOURCES mkp_test.cc mkp_dw_test.cc mkp_dw_fixing_test.cc LIBS dta_solvers)
   dta_add_test(gap_route_test SOURCES gap_test.cc route_dp_test.cc LIBS dta_solvers)
 endif()
 
