@@ -2,7 +2,7 @@
 add_library(dta_e2e_support STATIC e2e/run_dta.cc)
 target_include_directories(dta_e2e_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(dta_e2e_support PUBLIC DTA_BINARY="$<TARGET_FILE:dta>")
-target_link_libraries(dta_e2e_support PRIVATE dta_build_flags)
+target_link_libraries(dta_e2e_support PUBLIC GTest::gtest PRIVATE dta_build_flags)
 
 dta_add_test(e2e_test
   SOURCES e2e/scenario_cli_test.cc e2e/solve_cli_test.cc e2e/solve_lap_cli_test.cc e2e/bench_cli_test.cc e2e/run_cli_test.cc e2e/tune_cli_test.cc e2e/oracle_cli_test.cc e2e/bad_input_test.cc
@@ -11,17 +11,32 @@ dta_add_test(e2e_test
   LABELS threaded)  # bench, tune, run and gap with --threads 2
 add_dependencies(e2e_test dta robot_api_example)
 
+# the kill-and-resume tests' shim (harness/kill_at.cc), preloaded into dta to kill it at a
+# chosen write or rename; built without the sanitizer flags, so that it loads into any build
+add_library(dta_kill_at MODULE harness/kill_at.cc)
+target_compile_options(dta_kill_at PRIVATE -Wall -Wextra $<$<BOOL:${DTA_WERROR}>:-Werror>)
+target_link_libraries(dta_kill_at PRIVATE ${CMAKE_DL_LIBS})
+add_dependencies(e2e_test dta_kill_at)
+target_compile_definitions(e2e_test PRIVATE DTA_KILL_AT="$<TARGET_FILE:dta_kill_at>")
+
 # crash safety: `dta bench` (a reduced suite, 1 and 2 threads) and `dta tune` (tiny budget)
-# SIGKILLed 50 times each at random moments and restarted end with the bytes of an
-# uninterrupted run (about 45 s); in the sanitizer builds, 10 kills each (the program is 2-10x
-# slower there, and the kill points scale with it)
+# SIGKILLed 50 times each at progress points (after k log rows, some with a torn row, or before
+# a final file's rename) and restarted end with the bytes of an uninterrupted run; in the
+# sanitizer builds, 10 kills each (the program is 2-10x slower there)
 set(dta_kills 50)
 if(DTA_SANITIZE OR DTA_SANITIZE_THREAD)
   set(dta_kills 10)
 endif()
 add_test(NAME bench_tune_kill_resume
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/harness/kill_bench_tune.sh $<TARGET_FILE:dta> ${CMAKE_CURRENT_BINARY_DIR}/kill_bench_tune ${dta_kills})
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/harness/kill_bench_tune.sh $<TARGET_FILE:dta> $<TARGET_FILE:dta_kill_at>
+          ${CMAKE_CURRENT_BINARY_DIR}/kill_bench_tune ${dta_kills})
 set_tests_properties(bench_tune_kill_resume PROPERTIES TIMEOUT 600 LABELS threaded)
+# the same script's self-test: its checker sees duplicated and torn rows, faults a correct
+# repair undoes leave it passing, and a planted repair that keeps a torn row makes it fail
+add_test(NAME bench_tune_kill_resume_selftest
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/harness/kill_bench_tune.sh $<TARGET_FILE:dta> $<TARGET_FILE:dta_kill_at>
+          ${CMAKE_CURRENT_BINARY_DIR}/kill_bench_tune_selftest 6 selftest)
+set_tests_properties(bench_tune_kill_resume_selftest PROPERTIES TIMEOUT 600 LABELS threaded)
 
 # determinism: the golden hashes of tests/golden/hashes.txt (runs of every allocator, a bench on
 # 1 and 2 threads, each repeated); scripts/determinism.sh checks them on Release and Debug
