@@ -120,9 +120,9 @@ TEST(RunCli, BadInputIsAClearError) {
 
 TEST(VerifyCli, AllEightPass) {
   const auto r = run_dta({"verify"});
-  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_EQ(r.exit_code, 0) << r;
   const auto rows = lines(r.out);
-  ASSERT_EQ(rows.size(), 8u);
+  ASSERT_EQ(rows.size(), 8u) << r;
   for (const std::string& row : rows) EXPECT_EQ(row.rfind("PASS ", 0), 0u) << row;
 }
 

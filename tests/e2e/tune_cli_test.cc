@@ -3,14 +3,10 @@
 // uninterrupted run.
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <chrono>
 #include <filesystem>
 #include <sstream>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "model/random.h"
@@ -21,6 +17,7 @@ namespace {
 
 using dta::testing::read_file;
 using dta::testing::run_dta;
+using dta::testing::run_dta_with_env;
 using dta::testing::temp_dir;
 
 std::string last_line(const std::string& text) {
@@ -115,58 +112,29 @@ TEST(TuneCli, TinyRunWritesTheReport) {
   EXPECT_NE(std::string::npos, bad.err.find("unknown algorithm 'newuoa'"));
 }
 
-// starts `dta args...` without waiting
-pid_t spawn(const std::vector<std::string>& args) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    std::vector<char*> argv;
-    std::string bin = DTA_BINARY;
-    argv.push_back(bin.data());
-    std::vector<std::string> copy = args;
-    for (auto& a : copy) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    if (!freopen("/dev/null", "w", stdout) || !freopen("/dev/null", "w", stderr)) _exit(126);
-    execv(bin.c_str(), argv.data());
-    _exit(127);
-  }
-  return pid;
-}
-
 TEST(TuneCli, KilledAtRandomEvaluationsAndResumedEndsWithTheSameBytes) {
   const std::string full = temp_dir() + "/full";
   ASSERT_EQ(0, run_dta(tiny_tune(full)).exit_code);
   const int total_rows = count_lines(full + "/evaluations.csv");
 
+  // each kill lands after a random number of the log's lines, by the preloaded shim
+  // (tests/harness/kill_at.cc), not after a time that a loaded machine would stretch; every
+  // other one tears the next line at a random byte
   const std::string dir = temp_dir() + "/killed";
   Rng rng(2026);
-  int kills = 0;
-  for (int attempt = 0; attempt < 4; ++attempt) {
-    // kill once the log holds a random number of rows (or after a random few milliseconds)
-    const int target = 2 + static_cast<int>(rng.uniform_int(static_cast<std::uint64_t>(total_rows - 2)));
-    const pid_t pid = spawn(tiny_tune(dir));
-    ASSERT_GT(pid, 0);
-    const auto t0 = std::chrono::steady_clock::now();
-    bool finished = false;
-    for (;;) {
-      int status = 0;
-      if (waitpid(pid, &status, WNOHANG) == pid) {
-        finished = true;
-        break;
-      }
-      if (count_lines(dir + "/evaluations.csv") >= target ||
-          std::chrono::steady_clock::now() - t0 > std::chrono::seconds(60)) {
-        kill(pid, SIGKILL);
-        waitpid(pid, &status, 0);
-        ++kills;
-        break;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    }
-    if (finished) break;
+  for (int n = 0; n < 4; ++n) {
+    // the writes still to come, one per missing line (a torn tail is none); the header is one
+    const int left = total_rows - count_lines(dir + "/evaluations.csv");
+    ASSERT_GT(left, 0);
+    const auto k = rng.uniform_int(static_cast<std::uint64_t>(left));
+    std::vector<std::string> env = {std::string("LD_PRELOAD=") + DTA_KILL_AT, "KILL_AT_WRITE=evaluations.csv",
+                                    "KILL_AT_WRITE_AFTER=" + std::to_string(k)};
+    if (n % 2 == 1) env.push_back("KILL_AT_TORN=" + std::to_string(rng.uniform_int(1000)));
+    const auto killed = run_dta_with_env(env, tiny_tune(dir));
+    ASSERT_EQ(128 + SIGKILL, killed.exit_code);
   }
   const auto r = run_dta(tiny_tune(dir));
   ASSERT_EQ(0, r.exit_code) << r.err;
-  EXPECT_GE(kills, 1);
   EXPECT_EQ(read_file(full + "/result.json"), read_file(dir + "/result.json"));
   EXPECT_EQ(read_file(full + "/report.md"), read_file(dir + "/report.md"));
   EXPECT_EQ(log_without_times(full + "/evaluations.csv"), log_without_times(dir + "/evaluations.csv"));
