@@ -14,6 +14,8 @@ dta="$1"
 work="$2"
 mode="${3:-check}"
 here="$(cd "$(dirname "$0")" && pwd)"
+# shellcheck source=../harness/run_lib.sh
+source "$here/../harness/run_lib.sh"
 golden="$here/hashes.txt"
 data="$here/../../data"
 dta="$(realpath "$dta")"
@@ -24,8 +26,10 @@ cd "$work/set" || exit 1
 # the fixed set: the eight verification scenarios and eight generated ones (relative names, so
 # the hashed text does not depend on the folder)
 cp "$data"/verification/*.txt .
-"$dta" generate --caps ANY --tasks 10,25 --robots 3 --count 2 --seed 11 --out any > /dev/null || exit 1
-"$dta" generate --caps MULTI --tasks 10,25 --robots 3 --count 2 --seed 12 --out multi > /dev/null || exit 1
+run_cmd gen-any "$dta" generate --caps ANY --tasks 10,25 --robots 3 --count 2 --seed 11 --out any ||
+  { fail "dta generate failed"; exit 1; }
+run_cmd gen-multi "$dta" generate --caps MULTI --tasks 10,25 --robots 3 --count 2 --seed 12 --out multi ||
+  { fail "dta generate failed"; exit 1; }
 set_files=(*.txt any/*.txt multi/*.txt)
 
 status=0
@@ -36,12 +40,11 @@ for alloc in uf rs cnp ks; do
   for loss in 0 0.1; do
     first=""
     for rep in 1 2; do
-      "$dta" run "${set_files[@]}" --allocator "$alloc" --seed 7 --message-loss "$loss" \
-        --out "$work/m.csv" --trace "$work/t.csv" || { echo "FAIL: dta run $alloc failed"; exit 1; }
+      run_cmd run "$dta" run "${set_files[@]}" --allocator "$alloc" --seed 7 --message-loss "$loss" \
+        --out "$work/m.csv" --trace "$work/t.csv" || { fail "dta run $alloc failed"; exit 1; }
       h=$(hash_of "$work/m.csv" "$work/t.csv")
       if [ -z "$first" ]; then first="$h"; elif [ "$h" != "$first" ]; then
-        echo "FAIL: run $alloc loss $loss differs between repeats"
-        status=1
+        fail "run $alloc loss $loss differs between repeats"
       fi
     done
     echo "run-$alloc-loss$loss $first" >> "$actual"
@@ -51,12 +54,11 @@ done
 first=""
 for threads in 1 2; do
   rm -rf "$work/bench"
-  "$dta" bench comparison --scenarios-per-set 1 --seed 3 --quiet --no-progress --threads "$threads" \
-    --out "$work/bench" > /dev/null || { echo "FAIL: dta bench failed"; exit 1; }
+  run_cmd bench "$dta" bench comparison --scenarios-per-set 1 --seed 3 --quiet --no-progress --threads "$threads" \
+    --out "$work/bench" || { fail "dta bench failed"; exit 1; }
   h=$(hash_of "$work/bench/runs.csv" "$work/bench/aggregates.json" "$work/bench/tables.md")
   if [ -z "$first" ]; then first="$h"; elif [ "$h" != "$first" ]; then
-    echo "FAIL: bench differs between 1 and 2 threads"
-    status=1
+    fail "bench differs between 1 and 2 threads"
   fi
 done
 echo "bench-comparison $first" >> "$actual"
