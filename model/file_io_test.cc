@@ -36,13 +36,14 @@ std::vector<std::string> names_in(const fs::path& dir) {
 
 void touch(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
 
-// the PID of a process that has exited (a child that was reaped)
+// a PID that no process has: one at or above /proc/sys/kernel/pid_max, which the kernel never
+// hands out (a reaped child's PID would do until a busy machine gives it to a new process
+// between the reaping and the check)
 pid_t dead_pid() {
-  const pid_t child = ::fork();
-  if (child == 0) ::_exit(0);
-  int status = 0;
-  ::waitpid(child, &status, 0);
-  return child;
+  static int next = 0;
+  long max = 4194304;  // the 64-bit kernels' upper bound, should the file be unreadable
+  std::ifstream("/proc/sys/kernel/pid_max") >> max;
+  return static_cast<pid_t>(max + next++);
 }
 
 TEST(FileIo, WriteThenReadGivesTheTextAndNoOtherFile) {

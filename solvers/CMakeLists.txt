@@ -49,9 +49,10 @@ if(DTA_BUILD_BENCHMARKS)
   add_executable(assignment_benchmark assignment_benchmark.cc)
   target_link_libraries(assignment_benchmark PRIVATE dta_solvers benchmark::benchmark dta_build_flags)
   if(DTA_BUILD_TESTS)
-    # the table path of mkp_benchmark on one small cell, and its flag check
+    # the table path of mkp_benchmark on one small cell, and its flag check; no wall-time limit,
+    # so that "proven optimal" cannot depend on how loaded the machine is
     add_test(NAME mkp_benchmark.GridCell
-             COMMAND mkp_benchmark --grid=few --class=unc --cap=sim --n=20 --m=5 --seeds=2 --time-limit=30)
+             COMMAND mkp_benchmark --grid=few --class=unc --cap=sim --n=20 --m=5 --seeds=2 --time-limit=0)
     set_tests_properties(mkp_benchmark.GridCell PROPERTIES
                          PASS_REGULAR_EXPRESSION "all 2 instances: .*not proven optimal: 0")
     add_test(NAME mkp_benchmark.BadFlag COMMAND mkp_benchmark --grid=many --n=abc)

@@ -199,7 +199,7 @@ constexpr const char* kUsage =
     "a table of median and max times per cell over seeds (--grid=...):\n"
     "  --grid=many|few      the many-items or the few-items grid of issue 5\n"
     "  --seeds=K            seeds 1..K per cell (10 for many, 3 for few)\n"
-    "  --time-limit=S       wall seconds per instance (60)\n"
+    "  --time-limit=S       wall seconds per instance (60; 0: none)\n"
     "  --class=C --cap=sim|dis --n=N --m=M   only the cells that match\n"
     "  --lr-node=K          lagrangian iterations per node\n"
     "  --lr-node-dw=K       the same after a converged root column generation\n"
@@ -266,8 +266,8 @@ int main(int argc, char** argv) {
     } else if (std::strncmp(argv[i], "--time-limit=", 13) == 0) {
       char* end = nullptr;
       time_limit = std::strtod(argv[i] + 13, &end);
-      if (end == argv[i] + 13 || *end != '\0' || !(time_limit > 0.0) || time_limit > 1e9) {
-        std::fprintf(stderr, "mkp_benchmark: --time-limit must be a number of seconds > 0, got '%s'\n",
+      if (end == argv[i] + 13 || *end != '\0' || !(time_limit >= 0.0) || time_limit > 1e9) {
+        std::fprintf(stderr, "mkp_benchmark: --time-limit must be a number of seconds >= 0, got '%s'\n",
                      argv[i] + 13);
         return 2;
       }

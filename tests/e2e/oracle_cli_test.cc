@@ -113,8 +113,9 @@ TEST(OracleCli, HardnessReduceOnGeneratedSetAndOnAFile) {
 
 TEST(OracleCli, HardnessGrowthAndOnline) {
   const std::string dir = temp_dir();
+  // no wall-time limit (its default is 2 s): the node limit alone ends a solve, wherever it runs
   CommandResult r = run_dta({"hardness", "growth", "--class", "unc,ss", "--n", "10", "--m", "2", "--count", "2",
-                             "--out", dir});
+                             "--time-limit", "0", "--out", dir});
   ASSERT_EQ(0, r.exit_code) << r.err;
   EXPECT_TRUE(has(r.out, "| unc | 10 | 2 | 2 |")) << r.out;
   EXPECT_EQ(1 + 2 * 2, lines(read_file(dir + "/growth.csv")));

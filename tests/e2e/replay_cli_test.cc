@@ -216,8 +216,9 @@ TEST(PlotCli, GapChartOfARealGapRunHoldsItsPerFamilyMeans) {
 
 TEST(PlotCli, GrowthAndTuneChartsOfRealRuns) {
   const std::string dir = temp_dir();
-  auto r = run_dta({"hardness", "growth", "--class", "unc,ss", "--n", "10,20", "--m", "2", "--count", "2", "--out",
-                    dir + "/growth"});
+  // no wall-time limit (its default is 2 s): the node limit alone ends a solve, wherever it runs
+  auto r = run_dta({"hardness", "growth", "--class", "unc,ss", "--n", "10,20", "--m", "2", "--count", "2",
+                    "--time-limit", "0", "--out", dir + "/growth"});
   ASSERT_EQ(0, r.exit_code) << r.err;
   r = run_dta({"plot", dir + "/growth/growth.csv", "--out", dir + "/growth-plots"});
   ASSERT_EQ(0, r.exit_code) << r.err;
