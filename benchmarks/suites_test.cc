@@ -5,6 +5,7 @@
 #include <set>
 
 #include "model/error.h"
+#include "sim/allocator_registry.h"
 
 namespace dta {
 namespace {
@@ -114,7 +115,7 @@ TEST(Suites, AllocatorsRunsEveryAllocator) {
   const SuiteDef& s = find_suite("allocators");
   std::set<AllocatorKind> kinds;
   for (const SuiteVariant& v : s.variants) kinds.insert(v.allocator);
-  EXPECT_EQ(allocator_kinds().size(), kinds.size());
+  EXPECT_EQ(allocators().size(), kinds.size());
   EXPECT_EQ(s.families.size(), find_suite("comparison").families.size());
   SuiteRunOptions opts;
   opts.scenarios_per_set = 1;

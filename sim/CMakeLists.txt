@@ -1,6 +1,11 @@
 # sim: the time-stepped world, the allocators (robot side and coordinators), runs and metrics.
+# every allocator's own file, sim/<name>_allocator.cc: adding an allocator adds its file and its
+# line in sim/allocator.h, nothing here
+file(GLOB DTA_ALLOCATOR_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_allocator.cc)
 add_library(dta_sim
   names.cc
+  allocator_registry.cc
+  ${DTA_ALLOCATOR_SOURCES}
   agents.cc
   coordinators.cc
   planner.cc
@@ -28,6 +33,7 @@ if(DTA_BUILD_TESTS)
       ssi_test.cc
       cbba_test.cc
       range_test.cc
+      allocator_registry_test.cc
     LIBS dta_sim
     LABELS threaded)  # properties_test: the golden hash on 1 and 2 threads
   dta_add_test(harness_test SOURCES stats_test.cc harness_test.cc LIBS dta_sim nlohmann_json::nlohmann_json

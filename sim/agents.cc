@@ -6,10 +6,9 @@
 
 #include "model/error.h"
 #include "model/random.h"
-#include "sim/cbba.h"
-#include "sim/planner.h"
+#include "sim/agents.h"
+#include "sim/allocator_registry.h"
 #include "sim/robot_api.h"
-#include "sim/ssi.h"
 
 namespace dta {
 
@@ -524,23 +523,25 @@ class ContractNetAgent final : public RobotAgent {
 
 }  // namespace
 
+std::unique_ptr<RobotAgent> make_utility_agent(const AgentConfig& config) { return std::make_unique<UtilityAgent>(config); }
+std::unique_ptr<RobotAgent> make_random_agent(const AgentConfig& config) { return std::make_unique<RandomAgent>(config); }
+std::unique_ptr<RobotAgent> make_contract_net_agent(const AgentConfig& config) {
+  return std::make_unique<ContractNetAgent>(config);
+}
+std::unique_ptr<RobotAgent> make_knapsack_agent(const AgentConfig& config) {
+  return std::make_unique<KnapsackAgent>(config);
+}
+std::unique_ptr<RobotAgent> make_intent_agent(const AgentConfig& config) {
+  return std::make_unique<UtilityIntentAgent>(config);
+}
+
 std::unique_ptr<RobotAgent> make_agent(AllocatorKind kind, const AgentConfig& config) {
+  const AllocatorInfo& allocator = allocator_info(kind);
   // every robot needs the model: UF and CNP for utilities, RS and KS for suitability
   if (config.utility == nullptr) {
-    throw Error("make_agent: the " + std::string(to_string(kind)) + " robot needs a utility model");
+    throw Error("make_agent: the " + std::string(allocator.name) + " robot needs a utility model");
   }
-  switch (kind) {
-    case AllocatorKind::Utility: return std::make_unique<UtilityAgent>(config);
-    case AllocatorKind::Random: return std::make_unique<RandomAgent>(config);
-    case AllocatorKind::ContractNet: return std::make_unique<ContractNetAgent>(config);
-    case AllocatorKind::Knapsack: return std::make_unique<KnapsackAgent>(config);
-    case AllocatorKind::Greedy:
-    case AllocatorKind::Hungarian: return make_planned_agent(config);
-    case AllocatorKind::UtilityIntent: return std::make_unique<UtilityIntentAgent>(config);
-    case AllocatorKind::Ssi: return make_ssi_agent(config);
-    case AllocatorKind::Cbba: return make_cbba_agent(config);
-  }
-  throw Error("make_agent: unknown allocator");
+  return allocator.make_agent(config);
 }
 
 }  // namespace dta

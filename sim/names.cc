@@ -1,61 +1,14 @@
-// The name tables of the sim layer, and option checks.
+// The name tables of the sim layer, and option checks (the allocators' names are the
+// registry's, sim/allocator_registry.cc).
 #include <cmath>
 #include <string>
 
 #include "model/error.h"
-#include "sim/allocator.h"
+#include "sim/allocator_registry.h"
 #include "sim/message.h"
 #include "sim/run.h"
 
 namespace dta {
-
-namespace {
-
-std::string trim(std::string_view s) {
-  std::size_t b = 0, e = s.size();
-  while (b < e && (s[b] == ' ' || s[b] == '\t')) ++b;
-  while (e > b && (s[e - 1] == ' ' || s[e - 1] == '\t')) --e;
-  return std::string(s.substr(b, e - b));
-}
-
-}  // namespace
-
-const std::vector<NamedValue<AllocatorKind>>& allocator_kinds() {
-  static const std::vector<NamedValue<AllocatorKind>> table = {
-      {AllocatorKind::Utility, {"uf", "UtilityMobileRobot"}, "utility function, re-decided every cycle (docs/model.md#utility-robot-uf)"},
-      {AllocatorKind::Random, {"rs", "RandomMobileRobot"}, "random suitable known task, kept until done (docs/model.md#random-selection-rs)"},
-      {AllocatorKind::ContractNet, {"cnp", "CNPMobileRobot"}, "contract net protocol with a central contractor"},
-      {AllocatorKind::Knapsack, {"ks", "KnapSackMobileRobot"}, "plan made in advance by an oracle (docs/model.md#oracles)"},
-      {AllocatorKind::UtilityIntent, {"uf-intent"}, "utility function plus a 'pursuing T' broadcast and an inertia margin"},
-      {AllocatorKind::Greedy, {"greedy"}, "central sequential greedy by utility on every event (sim/planner.h)"},
-      {AllocatorKind::Ssi, {"ssi"}, "sequential single-item auctions, cheapest-insertion bundles (sim/ssi.h)"},
-      {AllocatorKind::Hungarian, {"hungarian"}, "central optimal instantaneous assignment on every event (sim/planner.h)"},
-      {AllocatorKind::Cbba, {"cbba"}, "consensus-based bundle algorithm, decentralised bundles and consensus (sim/cbba.h)"},
-  };
-  return table;
-}
-
-AllocatorKind parse_allocator(std::string_view name) { return lookup_class_name(allocator_kinds(), name, "allocator"); }
-
-std::vector<AllocatorKind> parse_allocator_list(std::string_view list) {
-  std::vector<AllocatorKind> out;
-  std::size_t pos = 0;
-  while (pos <= list.size()) {
-    std::size_t comma = list.find(',', pos);
-    if (comma == std::string_view::npos) comma = list.size();
-    const std::string item = trim(list.substr(pos, comma - pos));
-    if (item.empty()) throw Error("empty allocator name in '" + std::string(list) + "'");
-    if (item == "all") {
-      for (AllocatorKind k : kAllAllocators) out.push_back(k);
-    } else {
-      out.push_back(parse_allocator(item));
-    }
-    pos = comma + 1;
-  }
-  return out;
-}
-
-std::string_view to_string(AllocatorKind kind) { return name_of(allocator_kinds(), kind); }
 
 const std::vector<NamedValue<OracleKind>>& oracle_kinds() {
   static const std::vector<NamedValue<OracleKind>> table = {
@@ -126,21 +79,11 @@ void SimOptions::validate() const {
     throw Error("sim option endurance = " + std::to_string(endurance) + " must be a positive number");
   }
   if (max_cycles < 1) throw Error("sim option max_cycles = " + std::to_string(max_cycles) + " must be at least 1");
-  if (cnp_auction_period < 1) {
-    throw Error("sim option cnp_auction_period = " + std::to_string(cnp_auction_period) + " must be at least 1");
-  }
-  if (cnp_completion_timeout < 0) {
-    throw Error("sim option cnp_completion_timeout = " + std::to_string(cnp_completion_timeout) +
-                " must be 0 (off) or positive");
-  }
-  if (!std::isfinite(intent_margin) || intent_margin < 0.0) {
-    throw Error("sim option intent_margin = " + std::to_string(intent_margin) + " must be a number >= 0");
-  }
-  if (cbba_bundle_size < 1) {
-    throw Error("sim option cbba_bundle_size = " + std::to_string(cbba_bundle_size) + " must be at least 1");
-  }
-  if (!std::isfinite(cbba_discount) || cbba_discount <= 0.0 || cbba_discount > 1.0) {
-    throw Error("sim option cbba_discount = " + std::to_string(cbba_discount) + " must be in (0, 1]");
+  // each allocator's own options, in the registry's order
+  for (const AllocatorInfo& a : allocators()) {
+    for (const AllocatorOption& o : a.options) {
+      if (o.check != nullptr) o.check(*this);
+    }
   }
   if (std::isnan(comm_range) || comm_range <= 0.0) {
     throw Error("sim option comm_range = " + std::to_string(comm_range) + " must be positive (infinity: unlimited)");

@@ -6,8 +6,6 @@
 #include <variant>
 
 #include "model/error.h"
-#include "oracle/oracles.h"
-#include "sim/ssi.h"
 
 namespace dta {
 
@@ -28,7 +26,7 @@ int event_cycle(double time, int max_cycles) {
 Simulation::Simulation(const Scenario& scenario, const CapabilityData& data, AllocatorKind allocator,
                        const SimOptions& options, std::uint64_t seed, TraceSink* trace, const Plan* plan)
     : scenario_(scenario),
-      allocator_(allocator),
+      allocator_(&allocator_info(allocator)),
       options_(options),
       trace_(trace),
       model_(options.utility, data),
@@ -39,17 +37,14 @@ Simulation::Simulation(const Scenario& scenario, const CapabilityData& data, All
   const std::size_t n_robots = scenario.robots().size();
   const std::size_t n_tasks = scenario.tasks().size();
 
-  // KS: the plan, given or made now (the oracle sees the whole scenario)
-  if (allocator == AllocatorKind::Knapsack) {
+  // an allocator that plans ahead (KS): the plan, given or made now (its oracle sees the whole
+  // scenario)
+  if (allocator_->make_plan != nullptr) {
     if (plan != nullptr) {
       check_plan(*plan, scenario);
       plan_ = *plan;
     } else {
-      OracleOptions oracle;
-      oracle.model.endurance = options_.endurance;
-      oracle.max_cycles = options_.max_cycles;
-      oracle.default_speed = options_.default_speed;
-      plan_ = make_oracle_plan(options_.oracle, scenario, model_.function(), oracle).plan;
+      plan_ = allocator_->make_plan(scenario, model_.function(), options_);
     }
   }
 
@@ -62,9 +57,7 @@ Simulation::Simulation(const Scenario& scenario, const CapabilityData& data, All
     c.utility = &model_;
     c.seed = derive_seed(seed, {static_cast<std::uint64_t>(r.id.value)});
     c.keep_transmitted = options_.transmitted_private;
-    c.switch_margin = options_.intent_margin;
-    c.cbba_bundle_size = options_.cbba_bundle_size;
-    c.cbba_discount = options_.cbba_discount;
+    if (allocator_->configure_agent != nullptr) allocator_->configure_agent(c, options_);
     agents_.push_back(make_agent(allocator, c));
   }
   present_.reserve(n_robots);
@@ -78,18 +71,7 @@ Simulation::Simulation(const Scenario& scenario, const CapabilityData& data, All
     rec.priority = t.priority;
     rec.appear_time = t.appear_time;
   }
-  if (allocator == AllocatorKind::ContractNet) {
-    coordinator_ = std::make_unique<Contractor>(
-        ContractorOptions{options_.cnp_auction_period, options_.cnp_completion_timeout});
-  } else if (allocator == AllocatorKind::Greedy || allocator == AllocatorKind::Hungarian) {
-    coordinator_ = std::make_unique<CentralPlanner>(
-        allocator == AllocatorKind::Greedy ? PlanMethod::Greedy : PlanMethod::Hungarian, options_.hungarian_cost,
-        &fleet_, &model_.function());
-  } else if (allocator == AllocatorKind::Ssi) {
-    coordinator_ = std::make_unique<Auctioneer>();
-  } else {
-    coordinator_ = std::make_unique<Broadcaster>();
-  }
+  coordinator_ = allocator_->make_coordinator(CoordinatorContext{options_, &fleet_, &model_.function()});
   event_cycle_.reserve(scenario.events().size());
   for (const Event& e : scenario.events()) event_cycle_.push_back(event_cycle(e.time, options_.max_cycles));
 }
@@ -235,8 +217,8 @@ void Simulation::run_event(const Event& event, int cycle) {
           r.speed = robot.speed.value_or(options_.default_speed);
           present_.insert(std::upper_bound(present_.begin(), present_.end(), body.robot), body.robot);
           emit(cycle, TraceKind::RobotEnters, body.robot, std::nullopt, r.position);
-          // KS: the oracle hands it its list
-          if (allocator_ == AllocatorKind::Knapsack) {
+          // planned ahead (KS): the oracle hands it its list
+          if (allocator_->make_plan != nullptr) {
             Message list;
             list.type = MessageType::TaskList;
             list.from = Address::oracle();
@@ -343,7 +325,7 @@ void Simulation::step(int cycle, std::optional<RobotId> stop_after) {
 
     // (b) deciding, with the messages delivered so far
     RobotSelf me = self(id, cycle);
-    if (allocator_ == AllocatorKind::Cbba) me.neighbours = neighbours(id);
+    if (allocator_->needs_neighbours) me.neighbours = neighbours(id);
     agent.decide(me, network_);
     network_.flush();
     sync_target(id, cycle);

@@ -12,6 +12,7 @@
 #include "model/random.h"
 #include "model/scenario.h"
 #include "oracle/plan.h"
+#include "sim/allocator_registry.h"
 #include "sim/coordinators.h"
 #include "sim/planner.h"
 #include "sim/robot_api.h"
@@ -100,7 +101,7 @@ class Simulation {
   RunResult result() const;
 
   const Scenario& scenario_;
-  AllocatorKind allocator_;
+  const AllocatorInfo* allocator_;  // what the allocator is and how to build it
   SimOptions options_;
   TraceSink* trace_;
   UtilityModel model_;
