@@ -53,29 +53,22 @@ void write_atomically(const std::string& path, const std::string& text) { write_
 struct SimFlags {
   std::string config;
   std::optional<int> max_cycles;
-  std::optional<int> auction_period;
-  std::optional<int> completion_timeout;
   std::optional<double> message_loss;
   bool private_transmissions = false;
   bool normalize_weights = false;
   bool no_early_stop = false;
-  std::optional<std::string> oracle;  // KS: who plans
-  AllocatorFlags allocator;           // communication range and the baselines' parameters
+  AllocatorFlags allocator;           // communication range and every allocator's own options
 };
 
 void add_sim_flags(CLI::App* cmd, SimFlags& f) {
   cmd->add_option("--config", f.config, "a study configuration file (weights, components, speed, endurance, cycles, area)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--max-cycles", f.max_cycles, "cycles to simulate (default 10000)");
-  cmd->add_option("--auction-period", f.auction_period, "CNP: cycles an auction stays open (default 10)");
-  cmd->add_option("--completion-timeout", f.completion_timeout,
-                  "CNP: cycles after an award before the contractor re-auctions it (default 0 = off)");
   cmd->add_option("--message-loss", f.message_loss, "probability that one delivery is dropped, in [0, 1)");
   cmd->add_flag("--private-transmissions", f.private_transmissions,
                 "a task transmitted to a robot stays with it (default: it relays it)");
   cmd->add_flag("--normalize-weights", f.normalize_weights, "scale configured weights to sum to 1");
   cmd->add_flag("--no-early-stop", f.no_early_stop, "simulate every cycle to the horizon");
-  cmd->add_option("--oracle", f.oracle, "KS: who plans: firstfit (the study's), exact or route (default firstfit)");
   add_allocator_flags(cmd, f.allocator);
 }
 
@@ -112,12 +105,9 @@ Setup make_setup(const SimFlags& f) {
     }
   }
   if (f.max_cycles) s.options.max_cycles = *f.max_cycles;
-  if (f.auction_period) s.options.cnp_auction_period = *f.auction_period;
-  if (f.completion_timeout) s.options.cnp_completion_timeout = *f.completion_timeout;
   if (f.message_loss) s.options.message_loss = *f.message_loss;
   if (f.private_transmissions) s.options.transmitted_private = true;
   if (f.no_early_stop) s.options.early_stop = false;
-  if (f.oracle) s.options.oracle = parse_oracle(*f.oracle);
   apply_allocator_flags(f.allocator, s.options);
   s.options.validate();
   return s;
@@ -419,7 +409,9 @@ void add_run_commands(CLI::App& root, const GlobalOptions& global) {
     auto f = std::make_shared<RunFlags>();
     CLI::App* cmd = root.add_subcommand("run", "simulate scenarios with allocators; one row (CSV) or object (JSON) per run");
     cmd->add_option("SCENARIO", f->scenarios, "scenario files (default: the config's ScenarioFileName.N)");
-    cmd->add_option("--allocator", f->allocators, "uf, rs, cnp, ks (or the study's class names), greedy, hungarian, uf-intent, ssi, cbba, comma separated, or all (the study's four)");
+    cmd->add_option("--allocator", f->allocators,
+                    "allocators, comma separated, or all (the study's four: uf, rs, cnp, ks); by name or the "
+                    "study's class name:" + allocators_help());
     cmd->add_option("--seed", f->seed, "run seed (RS streams, message loss)")->default_val(1);
     cmd->add_option("--threads", f->threads, "runs at once (results are the same for any count)")
         ->default_val(1)
@@ -446,7 +438,7 @@ void add_run_commands(CLI::App& root, const GlobalOptions& global) {
     cmd->add_option("--scenario", f->scenario, "scenario file")->required()->check(CLI::ExistingFile);
     cmd->add_option("--robot", f->robot, "robot id (UAV<n>)")->required();
     cmd->add_option("--time", f->time, "cycle: the table is the robot's decision in that cycle")->required();
-    cmd->add_option("--allocator", f->allocator, "whose run to replay up to that cycle (default uf)");
+    cmd->add_option("--allocator", f->allocator, "whose run to replay up to that cycle (default uf):" + allocators_help());
     cmd->add_option("--seed", f->seed, "run seed")->default_val(1);
     add_sim_flags(cmd, f->sim);
     cmd->callback([f, &global] { do_utility(*f, global); });

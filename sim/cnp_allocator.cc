@@ -31,7 +31,7 @@ AllocatorInfo cnp_allocator() {
               {.flag = "completion-timeout",
                .field = "cnp_completion_timeout",
                .type = OptionType::Integer,
-               .help = "cycles after an award before the contractor re-auctions it, 0 = off (the study)",
+               .help = "cycles after an award before the contractor re-auctions it; 0 turns it off, as in the study",
                .set = [](SimOptions& o, const OptionValue& v) { o.cnp_completion_timeout = std::get<int>(v); },
                .get = [](const SimOptions& o) -> OptionValue { return o.cnp_completion_timeout; },
                .check =
