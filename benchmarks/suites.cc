@@ -6,6 +6,7 @@
 #include <map>
 
 #include "model/error.h"
+#include "sim/allocator_registry.h"
 
 namespace dta {
 
@@ -54,6 +55,17 @@ SuiteVariant plain(std::string name, AllocatorKind kind) {
   v.allocator = kind;
   return v;
 }
+// the allocator as it is, named by its label in the registry ("UF")
+SuiteVariant plain(AllocatorKind kind) { return plain(std::string(allocator_info(kind).label), kind); }
+
+// "A, B and C"
+std::string and_list(const std::vector<std::string>& items) {
+  std::string out;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    out += (i == 0 ? "" : i + 1 == items.size() ? " and " : ", ") + items[i];
+  }
+  return out;
+}
 
 SuiteVariant weighted(std::string name, double d, double p, double s, double r) {
   SuiteVariant v = plain(std::move(name), AllocatorKind::Utility);
@@ -71,8 +83,7 @@ std::vector<SuiteDef> build_suites() {
   comparison.families = {homogeneous(), random_placed(), central(), multi()};
   comparison.task_counts = kTasks;
   comparison.robot_counts = kRobots;
-  comparison.variants = {plain("UF", AllocatorKind::Utility), plain("RS", AllocatorKind::Random),
-                         plain("CNP", AllocatorKind::ContractNet), plain("KS", AllocatorKind::Knapsack)};
+  for (AllocatorKind k : kAllAllocators) comparison.variants.push_back(plain(k));
   out.push_back(comparison);
 
   SuiteDef weights;
@@ -125,23 +136,22 @@ std::vector<SuiteDef> build_suites() {
   knapsack.families = {homogeneous()};
   knapsack.task_counts = kTasks;
   knapsack.robot_counts = kRobots;
-  knapsack.variants = {plain("UF", AllocatorKind::Utility), plain("KS", AllocatorKind::Knapsack)};
+  knapsack.variants = {plain(AllocatorKind::Utility), plain(AllocatorKind::Knapsack)};
   out.push_back(knapsack);
 
   SuiteDef allocators;
   allocators.name = "allocators";
   allocators.title = "Every allocator: the study's four and the literature's baselines";
-  allocators.description =
-      "UF, RS, CNP, KS, greedy, hungarian, SSI, uf-intent and CBBA on the four families x tasks 1..100 x robots 1..10";
+  // every registered allocator, in the registry's order: a new one joins this suite
+  std::vector<std::string> labels;
+  for (const AllocatorInfo& a : dta::allocators()) {
+    allocators.variants.push_back(plain(a.kind));
+    labels.emplace_back(a.label);
+  }
+  allocators.description = and_list(labels) + " on the four families x tasks 1..100 x robots 1..10";
   allocators.families = comparison.families;
   allocators.task_counts = kTasks;
   allocators.robot_counts = kRobots;
-  allocators.variants = comparison.variants;
-  for (SuiteVariant v : {plain("greedy", AllocatorKind::Greedy), plain("hungarian", AllocatorKind::Hungarian),
-                         plain("SSI", AllocatorKind::Ssi), plain("uf-intent", AllocatorKind::UtilityIntent),
-                         plain("CBBA", AllocatorKind::Cbba)}) {
-    allocators.variants.push_back(v);
-  }
   allocators.notes = {
       "greedy and hungarian are central planners (fleet tracking free, messages only on changes); SSI runs a central "
       "auctioneer; uf-intent and CBBA are decentralised (docs/allocators.md)."};
@@ -159,8 +169,8 @@ std::vector<SuiteDef> build_suites() {
   for (const std::optional<double>& radius : {std::optional<double>(), std::optional<double>(400.0),
                                               std::optional<double>(200.0), std::optional<double>(100.0)}) {
     const std::string tag = radius ? " r=" + short_num(*radius) : " r=inf";
-    for (SuiteVariant v : {plain("UF", AllocatorKind::Utility), plain("CNP", AllocatorKind::ContractNet),
-                           plain("CBBA", AllocatorKind::Cbba), plain("uf-intent", AllocatorKind::UtilityIntent)}) {
+    for (SuiteVariant v : {plain(AllocatorKind::Utility), plain(AllocatorKind::ContractNet),
+                           plain(AllocatorKind::Cbba), plain(AllocatorKind::UtilityIntent)}) {
       v.name += tag;
       v.comm_range = radius;
       v.central_range = radius;
@@ -200,6 +210,19 @@ void add_sim_settings(const SimOptions& o, std::vector<std::pair<std::string, st
   s.emplace_back("cbba_discount", fmt(o.cbba_discount));
   s.emplace_back("comm_range", fmt(o.comm_range));
   s.emplace_back("central_range", fmt(o.central_range));
+  // The order above is part of every bench folder's fingerprint, so it stays; the options of
+  // allocators registered since follow, in the registry's order.
+  for (const AllocatorInfo& a : dta::allocators()) {
+    for (const AllocatorOption& option : a.options) {
+      bool listed = false;
+      for (const auto& kv : s) listed = listed || kv.first == option.field;
+      if (listed) continue;
+      const OptionValue v = option.get(o);
+      if (const int* i = std::get_if<int>(&v)) s.emplace_back(option.field, std::to_string(*i));
+      if (const double* d = std::get_if<double>(&v)) s.emplace_back(option.field, fmt(*d));
+      if (const std::string* name = std::get_if<std::string>(&v)) s.emplace_back(option.field, *name);
+    }
+  }
 }
 
 }  // namespace

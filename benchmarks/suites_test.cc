@@ -136,6 +136,27 @@ TEST(Suites, AllocatorsRunsEveryAllocator) {
   }
 }
 
+// the allocators suite is the registry: every allocator under its label, in the registry's order;
+// and every allocator option is in the fingerprint, so a changed option refuses to resume
+TEST(Suites, AllocatorsSuiteAndFingerprintFollowTheRegistry) {
+  const SuiteDef& s = find_suite("allocators");
+  ASSERT_EQ(allocators().size(), s.variants.size());
+  for (std::size_t i = 0; i < s.variants.size(); ++i) {
+    EXPECT_EQ(allocators()[i].kind, s.variants[i].allocator);
+    EXPECT_EQ(allocators()[i].label, s.variants[i].name);
+  }
+  SuiteRunOptions opts;
+  opts.scenarios_per_set = 1;
+  const BenchPlan plan = make_plan(find_suite("comparison"), opts);
+  for (const AllocatorInfo& a : allocators()) {
+    for (const AllocatorOption& o : a.options) {
+      int found = 0;
+      for (const auto& kv : plan.meta.settings) found += kv.first == o.field ? 1 : 0;
+      EXPECT_EQ(1, found) << o.field;
+    }
+  }
+}
+
 // the range suite: each radius applied to robots and central parties alike
 TEST(Suites, RangeVariantsSetTheRadius) {
   const SuiteDef& s = find_suite("range");
