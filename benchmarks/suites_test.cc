@@ -5,6 +5,7 @@
 #include <set>
 
 #include "model/error.h"
+#include "sim/allocator_registry.h"
 
 namespace dta {
 namespace {
@@ -114,7 +115,7 @@ TEST(Suites, AllocatorsRunsEveryAllocator) {
   const SuiteDef& s = find_suite("allocators");
   std::set<AllocatorKind> kinds;
   for (const SuiteVariant& v : s.variants) kinds.insert(v.allocator);
-  EXPECT_EQ(allocator_kinds().size(), kinds.size());
+  EXPECT_EQ(allocators().size(), kinds.size());
   EXPECT_EQ(s.families.size(), find_suite("comparison").families.size());
   SuiteRunOptions opts;
   opts.scenarios_per_set = 1;
@@ -132,6 +133,27 @@ TEST(Suites, AllocatorsRunsEveryAllocator) {
     if (change == 1) other.sim.intent_margin = 0.1;
     if (change == 2) other.sim.cbba_bundle_size = 3;
     EXPECT_NE(a.meta.fingerprint, make_plan(s, other).meta.fingerprint) << change;
+  }
+}
+
+// the allocators suite is the registry: every allocator under its label, in the registry's order;
+// and every allocator option is in the fingerprint, so a changed option refuses to resume
+TEST(Suites, AllocatorsSuiteAndFingerprintFollowTheRegistry) {
+  const SuiteDef& s = find_suite("allocators");
+  ASSERT_EQ(allocators().size(), s.variants.size());
+  for (std::size_t i = 0; i < s.variants.size(); ++i) {
+    EXPECT_EQ(allocators()[i].kind, s.variants[i].allocator);
+    EXPECT_EQ(allocators()[i].label, s.variants[i].name);
+  }
+  SuiteRunOptions opts;
+  opts.scenarios_per_set = 1;
+  const BenchPlan plan = make_plan(find_suite("comparison"), opts);
+  for (const AllocatorInfo& a : allocators()) {
+    for (const AllocatorOption& o : a.options) {
+      int found = 0;
+      for (const auto& kv : plan.meta.settings) found += kv.first == o.field ? 1 : 0;
+      EXPECT_EQ(1, found) << o.field;
+    }
   }
 }
 
