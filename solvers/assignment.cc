@@ -291,30 +291,44 @@ double add_down(double a, double b) {
   return e < 0.0 ? std::nextafter(s, -kInf) : s;
 }
 
+// true when a - b rounded to nearest, s, lies above the exact difference (TwoSum's error is
+// negative), so that s overstates a - b
+bool rounded_up(double a, double b, double s) {
+  const double b_part = a - s;
+  const double e = (a - (s + b_part)) + (b_part - b);
+  return e < 0.0;
+}
+
 // The certificate of a minimisation, n rows <= m columns. Whatever rounding did to the column
 // potentials v, the duals made here satisfy the dual constraints in exact arithmetic:
 //   v_j <= 0 where a column may stay free (n < m), and
-//   u_i = min over allowed j of (c_ij - v_j), each difference rounded down, so u_i + v_j <= c_ij,
-// so by weak duality their sum, rounded down too, is at most the true minimum. It is returned.
-template <class Cost>
-double certify(const Cost& cost, int n, int m, std::vector<double>& u, std::vector<double>& v) {
+//   u_i <= min over allowed j of (c_ij - v_j), exactly,
+// so by weak duality their sum, rounded down, is at most the true minimum. It is returned.
+// One pass a row: rounding to nearest is monotone, so the exact minimum of c_ij - v_j is among
+// the columns whose rounded difference is the least; that least value stands as u_i unless one
+// of those differences was rounded up, and then the next double below it does. Only a new least
+// or a tie pays for the rounding test, so a row costs a subtraction and a compare per column.
+template <class Solver>
+double certify(const Solver& solver, int n, int m, std::vector<double>& u, std::vector<double>& v) {
   if (n < m) {
     for (double& vj : v) vj = std::min(vj, 0.0);
   }
   u.assign(static_cast<std::size_t>(n), kInf);
   const double* column_dual = v.data();
   for (int i = 0; i < n; ++i) {
-    // rounding to nearest is monotone, so the exact minimum of c_ij - v_j is among the columns
-    // whose rounded difference is the least: one plain pass finds that least value, and only
-    // those columns get the dearer rounding down
+    const double* row = solver.row(i);
     double least = kInf;
-    for (int j = 0; j < m; ++j) least = std::min(least, cost(i, j) - column_dual[j]);
-    double ui = kInf;
+    bool least_rounded_up = false;
     for (int j = 0; j < m; ++j) {
-      const double cij = cost(i, j);
-      if (cij - column_dual[j] == least) ui = std::min(ui, add_down(cij, -column_dual[j]));
+      const double cij = Solver::at(row, j);
+      const double d = cij - column_dual[j];
+      if (d <= least && d < kInf) {
+        const bool up = rounded_up(cij, column_dual[j], d);
+        least_rounded_up = d < least ? up : (least_rounded_up || up);
+        least = d;
+      }
     }
-    u[static_cast<std::size_t>(i)] = ui;
+    u[static_cast<std::size_t>(i)] = least_rounded_up ? std::nextafter(least, -kInf) : least;
   }
   double total = 0.0;
   for (double ui : u) total = add_down(total, ui);
@@ -381,7 +395,7 @@ CoreResult solve_core(const double* c, int n, int m, const AssignmentOptions& op
     magnitude += std::fabs(cia);
   }
   const double tolerance = kCertifyTolerance * std::max(1.0, magnitude);
-  out.bound = certify(cost, n, m, u, v);
+  out.bound = certify(solver, n, m, u, v);
   if (out.bound < value - tolerance) {
     // the solver's potentials are too coarse for this matrix: derive them from the assignment
     // (work bounded to about 2^30 arc visits; past that the better of the two bounds stands)
@@ -390,7 +404,7 @@ CoreResult solve_core(const double* c, int n, int m, const AssignmentOptions& op
     std::vector<double> u_exchange;
     std::vector<double> v_exchange;
     potentials_from_assignment(cost, n, m, x, rounds, v_exchange);
-    const double exchange_bound = certify(cost, n, m, u_exchange, v_exchange);
+    const double exchange_bound = certify(solver, n, m, u_exchange, v_exchange);
     if (exchange_bound > out.bound) {
       out.bound = exchange_bound;
       u = std::move(u_exchange);
