@@ -32,45 +32,11 @@ void make_output_folder(const std::string& dir) {
   if (ec) throw Error(dir + ": cannot create the folder: " + ec.message());
 }
 
-std::string read_file_text(const std::string& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) throw Error(path + ": cannot open file: " + std::strerror(errno));
-  struct stat st {};
-  if (::fstat(fd, &st) == 0 && S_ISDIR(st.st_mode)) {
-    ::close(fd);
-    throw Error(path + ": cannot read: is a folder, not a file");
-  }
-  std::string text;
-  char buffer[1 << 16];
-  for (;;) {
-    const ssize_t n = ::read(fd, buffer, sizeof buffer);
-    if (n == 0) break;
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) {
-      const std::string why = std::strerror(errno);
-      ::close(fd);
-      throw Error(path + ": cannot read: " + why);
-    }
-    text.append(buffer, static_cast<std::size_t>(n));
-  }
-  ::close(fd);
-  return text;
-}
+namespace {
 
-std::string input_name(const std::string& path) { return path == "-" ? std::string("<stdin>") : path; }
-
-std::string read_input_text(const std::string& path, std::size_t max_bytes) {
-  const std::string name = input_name(path);
-  const bool standard_input = path == "-";
-  const int fd = standard_input ? STDIN_FILENO : ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) throw Error(name + ": cannot open file: " + std::strerror(errno));
-  struct Closer {
-    int fd;
-    bool owned;
-    ~Closer() {
-      if (owned) ::close(fd);
-    }
-  } closer{fd, !standard_input};
+// Everything `fd` holds, read in blocks. `text_only`: a NUL byte is an error placed by line and
+// column as the parsers place theirs, and past `max_bytes` the read stops with an error.
+std::string read_descriptor(int fd, const std::string& name, std::size_t max_bytes, bool text_only) {
   struct stat st {};
   if (::fstat(fd, &st) == 0 && S_ISDIR(st.st_mode)) throw Error(name + ": cannot read: is a folder, not a file");
   std::string text;
@@ -81,21 +47,51 @@ std::string read_input_text(const std::string& path, std::size_t max_bytes) {
     if (n < 0 && errno == EINTR) continue;
     if (n < 0) throw Error(name + ": cannot read: " + std::strerror(errno));
     const std::size_t got = static_cast<std::size_t>(n);
-    if (const void* nul = std::memchr(buffer, '\0', got)) {
-      // placed as the parsers place their errors: line and column (in bytes) of the NUL
-      text.append(buffer, static_cast<std::size_t>(static_cast<const char*>(nul) - buffer));
-      const std::size_t line_start = text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1;
-      const std::size_t line = 1 + static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
-      throw Error(name + ":" + std::to_string(line) + ":" + std::to_string(text.size() - line_start + 1) +
-                  ": byte 0x00 (NUL): not a text file");
-    }
-    if (text.size() + got > max_bytes) {
-      throw Error(name + ": larger than the input limit of " +
-                  (max_bytes == kMaxInputBytes ? std::string("1 GiB") : std::to_string(max_bytes) + " bytes"));
+    if (text_only) {
+      if (const void* nul = std::memchr(buffer, '\0', got)) {
+        text.append(buffer, static_cast<std::size_t>(static_cast<const char*>(nul) - buffer));
+        const std::size_t line_start = text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1;
+        const std::size_t line = 1 + static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+        throw Error(name + ":" + std::to_string(line) + ":" + std::to_string(text.size() - line_start + 1) +
+                    ": byte 0x00 (NUL): not a text file");
+      }
+      if (text.size() + got > max_bytes) {
+        throw Error(name + ": larger than the input limit of " +
+                    (max_bytes == kMaxInputBytes ? std::string("1 GiB") : std::to_string(max_bytes) + " bytes"));
+      }
     }
     text.append(buffer, got);
   }
   return text;
+}
+
+// closes a descriptor this process opened when the read ends, by return or by error
+struct OwnedDescriptor {
+  int fd;
+  bool owned;
+  ~OwnedDescriptor() {
+    if (owned) ::close(fd);
+  }
+};
+
+}  // namespace
+
+std::string read_file_text(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw Error(path + ": cannot open file: " + std::strerror(errno));
+  const OwnedDescriptor closer{fd, true};
+  return read_descriptor(fd, path, 0, false);
+}
+
+std::string input_name(const std::string& path) { return path == "-" ? std::string("<stdin>") : path; }
+
+std::string read_input_text(const std::string& path, std::size_t max_bytes) {
+  const std::string name = input_name(path);
+  const bool standard_input = path == "-";
+  const int fd = standard_input ? STDIN_FILENO : ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw Error(name + ": cannot open file: " + std::strerror(errno));
+  const OwnedDescriptor closer{fd, !standard_input};
+  return read_descriptor(fd, name, max_bytes, true);
 }
 
 namespace {
