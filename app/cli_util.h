@@ -1,14 +1,13 @@
-// Flag parsing and loading shared by the subcommands: one way to read a list, an area, the
-// capability data, so the same flag means the same thing everywhere.
+// Flag handling and loading shared by the subcommands: one data folder, one output folder, one
+// check of empty and negative values, so the same flag means the same thing everywhere (the
+// lists and the area: model/lists.h).
 #pragma once
 
 #include <CLI/CLI.hpp>
 #include <string>
-#include <vector>
 
 #include "app/commands.h"
 #include "model/capability_data.h"
-#include "model/geometry.h"
 
 namespace dta::app {
 
@@ -17,12 +16,6 @@ std::string data_dir(const GlobalOptions& global);
 
 // the survey and suitability files of --data-dir, else the shipped data/ (or $DTA_DATA_DIR)
 CapabilityData load_data(const GlobalOptions& global);
-
-// "1,2,5,10" -> {1, 2, 5, 10}: each a positive integer up to 10^6; `what` names the flag
-std::vector<int> parse_counts(const std::string& text, const std::string& what);
-
-// "800x600" (or "800X600") -> Area{800, 600}: finite positive numbers
-Area parse_area(const std::string& text);
 
 // the output folder, made if missing; a path that cannot be a folder is a dta::Error
 void make_folder(const std::string& dir);

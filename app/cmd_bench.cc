@@ -15,6 +15,7 @@
 #include "app/allocator_flags.h"
 #include "app/cli_util.h"
 #include "app/commands.h"
+#include "model/lists.h"
 #include "benchmarks/suites.h"
 #include "plots/plots.h"
 #include "model/config.h"
@@ -63,8 +64,8 @@ void run_generate(const GenerateArgs& a, const GlobalOptions& global) {
   if (tasks.empty()) tasks = "1,2,5,10,25,50,100";
   if (robots.empty()) robots = "1,2,5,10";
   if (caps.empty()) throw Error("generate: --caps is required (BOMB or another capability, ANY, MULTI)");
-  o.task_counts = parse_counts(tasks, "tasks");
-  o.robot_counts = parse_counts(robots, "robots");
+  o.task_counts = parse_count_list(tasks, "tasks");
+  o.robot_counts = parse_count_list(robots, "robots");
   o.family = parse_capability_mode(caps, central, a.area.empty() ? Area{} : parse_area(a.area));
   o.count = a.count;
   o.seed = a.seed;

@@ -5,6 +5,7 @@
 
 #include "app/cli_util.h"
 #include "app/commands.h"
+#include "model/lists.h"
 #include "benchmarks/gap_runner.h"
 #include "benchmarks/hardness_runner.h"
 #include "model/error.h"
@@ -170,8 +171,8 @@ GapStudySpec gap_spec(const GapArgs& a) {
     // with files too, an empty generator: run_gap_study refuses the pair
     if (a.scenarios.empty()) {
       g.family = parse_capability_mode(a.family, a.central);
-      g.task_counts = parse_counts(a.tasks, "--tasks");
-      g.robot_counts = parse_counts(a.robots, "--robots");
+      g.task_counts = parse_count_list(a.tasks, "--tasks");
+      g.robot_counts = parse_count_list(a.robots, "--robots");
       g.count = a.count;
       g.seed = a.seed;
     }
@@ -202,8 +203,8 @@ void run_reduce(const ReduceArgs& a, const GlobalOptions& global) {
   ReductionStudySpec s;
   s.priority = parse_profit_kind(a.profit) == ProfitKind::Priority;
   s.classes = name_list(a.classes);
-  s.n = parse_counts(a.n, "--n");
-  s.m = parse_counts(a.m, "--m");
+  s.n = parse_count_list(a.n, "--n");
+  s.m = parse_count_list(a.m, "--m");
   s.count = a.count;
   s.seed = a.seed;
   s.range = a.range;
@@ -230,8 +231,8 @@ void run_growth(const GrowthArgs& a) {
   s.solvers = name_list(a.solvers);
   s.classes = name_list(a.classes);
   s.capacities = a.capacities;
-  s.n = parse_counts(a.n, "--n");
-  s.m = parse_counts(a.m, "--m");
+  s.n = parse_count_list(a.n, "--n");
+  s.m = parse_count_list(a.m, "--m");
   s.count = a.count;
   s.seed = a.seed;
   s.range = a.range;

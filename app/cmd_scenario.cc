@@ -1,7 +1,5 @@
 // `dta scenario check FILE...` and `dta scenario show FILE`: parse, validate, summarise and
 // print scenario files (docs/model.md#scenario-files).
-#include <charconv>
-#include <cmath>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -9,10 +7,12 @@
 
 #include "app/cli_util.h"
 #include "app/commands.h"
+#include "model/lists.h"
 #include "model/capability_data.h"
 #include "model/config.h"
 #include "model/error.h"
 #include "model/scenario.h"
+#include "model/scenario_summary.h"
 #include "model/utility.h"
 
 namespace dta::app {
@@ -36,7 +36,6 @@ void add_area_flags(CLI::App* cmd, AreaFlags& flags) {
                 "scale the configuration's utility weights to sum to 1 instead of rejecting them");
 }
 
-
 // the area a file without `area<w,h>.` is checked against: --area, else the configuration's, else
 // 800x600
 Area default_area(const AreaFlags& flags) {
@@ -55,54 +54,6 @@ Area default_area(const AreaFlags& flags) {
   if (!flags.area.empty()) area = parse_area(flags.area);
   return area;
 }
-
-std::string count(std::size_t n, const char* one, const char* many) {
-  return std::to_string(n) + " " + (n == 1 ? one : many);
-}
-
-std::string number(double v) {
-  char buf[64];
-  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, end);
-}
-
-// one line: robots, tasks, events by kind, time span, capabilities, tasks no robot can do
-std::string summary(const Scenario& s, const UtilityFunction& uf) {
-  std::size_t kinds[5] = {0, 0, 0, 0, 0};
-  for (const Event& e : s.events()) ++kinds[e.body.index()];
-  CapabilitySet robot_caps, task_caps;
-  for (const Robot& r : s.robots())
-    robot_caps = CapabilitySet::from_bits(robot_caps.bits() | r.capabilities.bits());
-  for (const Task& t : s.tasks())
-    task_caps = CapabilitySet::from_bits(task_caps.bits() | t.required.bits());
-  // tasks that no robot of the scenario is suitable for (S <= 0 for every robot)
-  std::vector<TaskId> orphans;
-  for (const Task& t : s.tasks()) {
-    bool anyone = false;
-    for (const Robot& r : s.robots())
-      anyone = anyone || uf.suitability(r.capabilities, t.required) > 0.0;
-    if (!anyone) orphans.push_back(t.id);
-  }
-  std::string line =
-      count(s.robots().size(), "robot", "robots") + ", " +
-      count(s.tasks().size(), "task", "tasks") + ", " +
-      count(s.events().size(), "event", "events") + " (" + std::to_string(kinds[0]) + " enters, " +
-      std::to_string(kinds[1]) + " appears, " + std::to_string(kinds[2]) + " generates, " +
-      std::to_string(kinds[3]) + " fails, " + std::to_string(kinds[4]) + " transmitted), time " +
-      number(s.events().front().time) + " to " + number(s.events().back().time) + ", area " +
-      number(s.area().width) + "x" + number(s.area().height) + ", capabilities: robots " +
-      (robot_caps.empty() ? "none" : to_file_list(robot_caps)) + "; tasks " +
-      (task_caps.empty() ? "none" : to_file_list(task_caps));
-  if (!orphans.empty()) {
-    line += "; " + count(orphans.size(), "task", "tasks") + " no robot can do (";
-    for (std::size_t i = 0; i < orphans.size() && i < 5; ++i) {
-      line += (i ? ", T<" : "T<") + std::to_string(orphans[i].value) + ">";
-    }
-    line += orphans.size() > 5 ? ", ...)" : ")";
-  }
-  return line;
-}
-
 
 }  // namespace
 
@@ -138,18 +89,7 @@ void add_scenario_commands(CLI::App& root, const GlobalOptions& global) {
       }
       const CapabilityData data = load_data(global);
       const UtilityFunction uf(UtilityParams{}, data);
-      std::size_t invalid = 0;
-      for (const std::string& file : opts->files) {
-        try {
-          Scenario s = read_scenario_file(file, area);
-          std::cout << file << ": valid: " << summary(s, uf) << "\n";
-          // what no allocator can use: commands past the horizon, tasks sent to failed robots
-          for (const std::string& note : scenario_notes(s, horizon)) std::cerr << "dta: note: " << file << ": " << note << "\n";
-        } catch (const Error& e) {
-          ++invalid;
-          std::cout << e.what() << "\n";
-        }
-      }
+      const std::size_t invalid = check_scenario_files(opts->files, area, horizon, uf, std::cout, std::cerr);
       if (invalid > 0) {
         std::cout.flush();
         std::cerr << "dta: error: " << invalid << " of " << opts->files.size()

@@ -1,0 +1,31 @@
+// The text forms that several commands' flags share: comma-separated lists of names and of
+// counts, and an area WIDTHxHEIGHT.
+#pragma once
+
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "model/geometry.h"
+
+namespace dta {
+
+// "a,b,,c" -> {a, b, c}: a list of names, empty items skipped
+inline std::vector<std::string> split_names(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    if (!item.empty()) out.push_back(item);
+  }
+  return out;
+}
+
+// "1,2,5,10" -> {1, 2, 5, 10}: the task, robot, item or knapsack counts of a generated set,
+// each a positive integer up to 10^6; throws dta::Error naming `what` (the flag) and the item
+std::vector<int> parse_count_list(const std::string& text, const std::string& what);
+
+// "800x600" (or "800X600") -> Area{800, 600}: finite positive numbers; throws dta::Error naming --area
+Area parse_area(const std::string& text);
+
+}  // namespace dta
