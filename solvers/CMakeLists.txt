@@ -22,6 +22,7 @@ add_library(dta_solvers STATIC
   mkp_dw.cc
   gap.cc
   route_dp.cc
+  result_format.cc
 )
 target_include_directories(dta_solvers PUBLIC ${PROJECT_SOURCE_DIR})
 # model: file reading and errors only (solvers know nothing of robots)
@@ -29,6 +30,8 @@ target_link_libraries(dta_solvers PUBLIC dta_model PRIVATE dta_build_flags)
 # matching: Eigen sparse matrices in the interface, CSparse underneath; LP bounds: Ipopt;
 # the multiple knapsack's column generation: Clp
 target_link_libraries(dta_solvers PUBLIC Eigen3::Eigen PRIVATE dta::cxsparse PkgConfig::IPOPT PkgConfig::CLP)
+# result_format: the JSON form of a solve result
+target_link_libraries(dta_solvers PRIVATE nlohmann_json::nlohmann_json)
 
 # linear assignment, matching and LP bounds (one test program for the four)
 if(DTA_BUILD_TESTS)

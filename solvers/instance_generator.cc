@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <sstream>
+#include <string>
 
 #include "model/error.h"
 #include "model/random.h"
@@ -238,6 +240,45 @@ AssignmentInstance generate_assignment(const GeneratorOptions& options) {
     c = options.real_costs ? rng.uniform01() : static_cast<double>(rng.uniform_int(static_cast<std::uint64_t>(options.range)));
   }
   return out;
+}
+
+std::string generate_instance_text(const InstanceFileSpec& f) {
+  GeneratorOptions g = f.options;
+  const auto c = parse_instance_class(f.instance_class);
+  if (!c) throw Error("--class: expected " + instance_class_names() + ", got '" + f.instance_class + "'");
+  const auto k = parse_capacity_kind(f.capacities);
+  if (!k) throw Error("--capacities: expected " + capacity_kind_names() + ", got '" + f.capacities + "'");
+  g.instance_class = *c;
+  g.capacities = *k;
+  // the total weight, about n (R + 10), must stay far inside 64-bit integers
+  if (static_cast<double>(g.n) * static_cast<double>(g.range + 10) > 1e17) {
+    throw Error("--n, --range: n * (R + 10) must be at most 10^17, got n = " + std::to_string(g.n) + ", R = " +
+                std::to_string(g.range));
+  }
+  const long long pairs = static_cast<long long>(g.n) * g.m;
+  std::ostringstream text;
+  if (f.problem == "kp") {
+    if (g.allow_probability < 1.0) throw Error("--allow-probability: restrictions need --problem mkp");
+    write_knapsack(text, generate_knapsack(g));
+  } else if (f.problem == "mkp") {
+    if (g.allow_probability < 1.0 && pairs > kMaxFileAllowEntries) {
+      throw Error("--n, --m: restrictions (--allow-probability below 1) on " + std::to_string(pairs) +
+                  " pairs exceed the " + std::to_string(kMaxFileAllowEntries) + " entries a file may list");
+    }
+    write_mkp(text, generate_mkp(g));
+  } else if (f.problem == "lap") {
+    if (f.costs != "int" && f.costs != "real") throw Error("--costs: expected int or real, got '" + f.costs + "'");
+    if (pairs > kMaxFileCells || g.n > kMaxFileSide) {
+      throw Error("--n, --m: a lap instance has at most " + std::to_string(kMaxFileSide) + " rows and " +
+                  std::to_string(kMaxFileCells) + " cells (rows x columns), got " + std::to_string(g.n) + " x " +
+                  std::to_string(g.m));
+    }
+    g.real_costs = f.costs == "real";
+    write_assignment(text, generate_assignment(g));
+  } else {
+    throw Error("--problem: expected kp, mkp or lap, got '" + f.problem + "'");
+  }
+  return text.str();
 }
 
 }  // namespace dta::solvers

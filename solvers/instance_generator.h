@@ -65,4 +65,19 @@ MkpInstance generate_mkp(const GeneratorOptions& options);
 // options.n x options.m cost matrix, minimise, nothing forbidden
 AssignmentInstance generate_assignment(const GeneratorOptions& options);
 
+// what `dta instance generate` is asked for, by name as its flags give it
+struct InstanceFileSpec {
+  std::string problem = "kp";         // kp, mkp or lap
+  std::string instance_class = "unc"; // instance_class_names()
+  std::string capacities = "sim";     // capacity_kind_names()
+  std::string costs = "int";          // lap: int (in [0, R)) or real (in [0, 1))
+  GeneratorOptions options;           // n, m, range, allow_probability, seed (class and kind: from the names)
+};
+
+// The generated instance in its file format (solvers/instance_io.h, solvers/assignment_io.h).
+// Refuses, with a dta::Error naming the flag, what the file readers would not read back: a
+// total weight beyond 10^17, restrictions on a kp or on more pairs than a file may list, a lap
+// beyond the readers' rows and cells.
+std::string generate_instance_text(const InstanceFileSpec& spec);
+
 }  // namespace dta::solvers

@@ -164,5 +164,28 @@ TEST(InstanceGenerator, NamesAndBadOptions) {
   EXPECT_THROW(generate_knapsack({.n = 1}), Error);
 }
 
+TEST(GenerateInstanceText, WritesEachProblemAndRefusesWhatWouldNotReadBack) {
+  InstanceFileSpec spec;
+  spec.options.n = 5;
+  EXPECT_FALSE(generate_instance_text(spec).empty());
+  spec.problem = "lap";
+  spec.options.m = 3;
+  spec.costs = "real";
+  EXPECT_FALSE(generate_instance_text(spec).empty());
+  spec.costs = "float";
+  EXPECT_THROW(generate_instance_text(spec), Error);
+  spec.costs = "int";
+  spec.problem = "kp";
+  spec.options.m = 1;
+  spec.options.allow_probability = 0.5;
+  EXPECT_THROW(generate_instance_text(spec), Error);  // restrictions need an mkp
+  spec.options.allow_probability = 1.0;
+  spec.instance_class = "nope";
+  EXPECT_THROW(generate_instance_text(spec), Error);
+  spec.instance_class = "unc";
+  spec.problem = "gap";
+  EXPECT_THROW(generate_instance_text(spec), Error);
+}
+
 }  // namespace
 }  // namespace dta::solvers
