@@ -122,6 +122,14 @@ nlohmann::json run_json(const std::string& scenario, AllocatorKind k, std::uint6
 
 }  // namespace
 
+std::vector<AllocatorKind> choose_allocators(const std::string& list, const std::vector<std::string>& from_config) {
+  if (!list.empty()) return parse_allocator_list(list);
+  std::vector<AllocatorKind> out;
+  for (const std::string& a : from_config) out.push_back(parse_allocator(a));
+  if (out.empty()) out.assign(kAllAllocators.begin(), kAllAllocators.end());
+  return out;
+}
+
 RunBatchOutput run_batch(const RunBatchSpec& spec, const CapabilityData& data) {
   std::vector<Scenario> scenarios;
   for (const std::string& file : spec.files) scenarios.push_back(read_scenario_file(file, spec.area));

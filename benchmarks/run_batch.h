@@ -37,4 +37,8 @@ struct RunBatchOutput {
 // Reads the files and runs every pair; throws dta::Error on a bad file or options.
 RunBatchOutput run_batch(const RunBatchSpec& spec, const CapabilityData& data);
 
+// the allocators of `dta run`: the --allocator list if given, else the config's MobileRobotType
+// names, else the study's four (kAllAllocators); throws dta::Error on a bad name
+std::vector<AllocatorKind> choose_allocators(const std::string& list, const std::vector<std::string>& from_config);
+
 }  // namespace dta

@@ -14,6 +14,8 @@ add_library(dta_sim
   simulation.cc
   run.cc
   verification.cc
+  sim_setup.cc
+  utility_table.cc
   stats.cc
 )
 target_include_directories(dta_sim PUBLIC ${PROJECT_SOURCE_DIR})

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <fstream>
+#include <sstream>
 
 #include "model/error.h"
 
@@ -110,6 +112,40 @@ const std::vector<std::string>& verification_names() {
   static const std::vector<std::string> names = {"basic",    "temporal", "capability",     "priority",
                                                  "proximity", "rarity",   "duplicate_work", "two_robot_capability"};
   return names;
+}
+
+void verify_folder(const std::string& dir, const CapabilityData& data, const SimOptions& options, Area area,
+                   std::ostream& out) {
+  int failed = 0;
+  for (const std::string& name : verification_names()) {
+    const std::string path = dir + "/" + name + ".txt";
+    try {
+      std::ifstream in(path, std::ios::binary);
+      if (!in) throw Error(path + ": cannot read the file");
+      std::ostringstream buffer;
+      buffer << in.rdbuf();
+      const std::string text = buffer.str();
+      const Scenario scenario = parse_scenario(text, path, area);
+      const VerificationResult v = check_verification(scenario, parse_expectations(text, path), data, options);
+      if (v.pass) {
+        out << "PASS " << name << "\n";
+      } else {
+        ++failed;
+        out << "FAIL " << name;
+        for (const std::string& why : v.failures) out << ": " << why;
+        out << "\n";
+      }
+    } catch (const Error& e) {
+      ++failed;
+      out << "FAIL " << name << ": " << e.what() << "\n";
+    }
+  }
+  // the lines first, then the error main() prints
+  out.flush();
+  if (failed > 0) {
+    throw Error(std::to_string(failed) + " of " + std::to_string(verification_names().size()) +
+                " verification scenarios failed");
+  }
 }
 
 }  // namespace dta

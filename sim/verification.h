@@ -5,6 +5,7 @@
 // check_verification runs the scenario with UF and checks every expectation.
 #pragma once
 
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -35,5 +36,11 @@ VerificationResult check_verification(const Scenario& scenario, const std::vecto
 
 // the eight scenarios of docs/model.md#verification-scenarios, in the order it lists them (file stems)
 const std::vector<std::string>& verification_names();
+
+// `dta verify`: checks DIR/<name>.txt for every name of verification_names(), in order, and
+// writes "PASS name" or "FAIL name: why..." per scenario to `out` (an unreadable or invalid file
+// fails with its error). Throws dta::Error "K of 8 verification scenarios failed" if any fails.
+void verify_folder(const std::string& dir, const CapabilityData& data, const SimOptions& options, Area area,
+                   std::ostream& out);
 
 }  // namespace dta

@@ -68,5 +68,15 @@ TEST(VerificationDetail, FailureNamesWhatHappened) {
   EXPECT_NE(v.failures[0].find("got T<0> at cycle"), std::string::npos) << v.failures[0];
 }
 
+TEST(VerifyFolder, PassesTheShippedScenariosAndFailsAMissingFolder) {
+  const CapabilityData data = CapabilityData::load(DTA_DATA_DIR);
+  std::ostringstream out;
+  verify_folder(std::string(DTA_DATA_DIR) + "/verification", data, SimOptions{}, Area{}, out);
+  EXPECT_EQ(out.str().rfind("PASS basic\n", 0), 0u) << out.str();
+  std::ostringstream missing;
+  EXPECT_THROW(verify_folder("/nonexistent", data, SimOptions{}, Area{}, missing), Error);
+  EXPECT_NE(missing.str().find("FAIL basic: /nonexistent/basic.txt: cannot read the file\n"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace dta

@@ -1,0 +1,43 @@
+#include "sim/sim_setup.h"
+
+#include <filesystem>
+
+#include "model/config.h"
+#include "model/error.h"
+#include "sim/allocator.h"
+
+namespace dta {
+
+SimSetup read_sim_setup(const SimSetupFlags& f, std::ostream& err) {
+  SimSetup s;
+  if (!f.config.empty()) {
+    const StudyConfig cfg = read_config_file(f.config, ConfigOptions{f.normalize_weights});
+    s.options.utility = cfg.utility;
+    s.options.default_speed = cfg.default_speed;
+    s.options.endurance = cfg.endurance;
+    s.options.max_cycles = cfg.max_cycles;
+    s.area = cfg.area;
+    for (const Located& a : cfg.allocators) {
+      try {
+        parse_allocator(a.value);
+      } catch (const Error& e) {
+        throw Error(a.where + ": " + e.what());
+      }
+      s.allocators_from_config.push_back(a.value);
+    }
+    const std::filesystem::path base = std::filesystem::path(f.config).parent_path();
+    for (const std::string& file : cfg.scenario_files) s.scenarios_from_config.push_back((base / file).string());
+    if (!cfg.ignored_keys.empty()) {
+      std::string keys;
+      for (const std::string& k : cfg.ignored_keys) keys += (keys.empty() ? "" : ", ") + k;
+      err << "dta: note: " << f.config << ": ignored keys with no meaning here: " << keys << "\n";
+    }
+  }
+  if (f.max_cycles) s.options.max_cycles = *f.max_cycles;
+  if (f.message_loss) s.options.message_loss = *f.message_loss;
+  if (f.private_transmissions) s.options.transmitted_private = true;
+  if (f.no_early_stop) s.options.early_stop = false;
+  return s;
+}
+
+}  // namespace dta

@@ -1,0 +1,37 @@
+// The simulator options of `dta run`, `dta verify` and `dta utility`: a study configuration
+// file sets the defaults (docs/model.md#configuration-files), the flags override them.
+#pragma once
+
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "model/geometry.h"
+#include "sim/run.h"
+
+namespace dta {
+
+// the simulator flags as given (unset: the config's value, else the default)
+struct SimSetupFlags {
+  std::string config;  // empty: no configuration file
+  std::optional<int> max_cycles;
+  std::optional<double> message_loss;
+  bool private_transmissions = false;
+  bool normalize_weights = false;
+  bool no_early_stop = false;
+};
+
+struct SimSetup {
+  SimOptions options;
+  Area area;
+  std::vector<std::string> allocators_from_config;  // names (empty: none given)
+  std::vector<std::string> scenarios_from_config;   // paths, resolved against the config's folder
+};
+
+// Reads the configuration (its ignored keys are noted on `err`), checks its allocator names
+// ("file:line: ..." on a bad one), then applies the flags. The options are not validated yet:
+// the caller may set more of them first.
+SimSetup read_sim_setup(const SimSetupFlags& flags, std::ostream& err);
+
+}  // namespace dta
