@@ -1,0 +1,234 @@
+#include "tuning/tune_study.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "model/capability_data.h"
+#include "model/config.h"
+#include "model/error.h"
+#include "model/hash.h"
+#include "model/lists.h"
+#include "model/random.h"
+#include "model/seed_streams.h"
+#include "tuning/tuner.h"
+
+namespace dta {
+
+namespace {
+
+// strtod's forms ("1e2", "0x10" too), finite; `what` names the flag in the error
+double to_double(const std::string& text, const std::string& what) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v)) {
+    throw Error(what + ": '" + text + "' is not a finite number");
+  }
+  return v;
+}
+
+// "1,2,5" -> {1, 2, 5}: whole numbers in [1, 10^6] in any form to_double reads
+std::vector<int> to_counts(const std::string& text, const std::string& what) {
+  std::vector<int> out;
+  for (const std::string& item : split_names(text)) {
+    const double v = to_double(item, what);
+    if (v < 1 || v > 1e6 || v != std::floor(v)) throw Error(what + ": '" + item + "' is not a positive integer");
+    out.push_back(static_cast<int>(v));
+  }
+  if (out.empty()) throw Error(what + ": the list is empty");
+  return out;
+}
+
+// the simulator options and area of a --config file (or the defaults), and a note of its source
+struct BaseConfig {
+  SimOptions sim;
+  Area area;
+  std::string source = "defaults";
+};
+
+BaseConfig read_base(const std::string& config, std::ostream& err) {
+  BaseConfig b;
+  if (config.empty()) return b;
+  const StudyConfig cfg = read_config_file(config);
+  b.sim.utility = cfg.utility;
+  b.sim.default_speed = cfg.default_speed;
+  b.sim.endurance = cfg.endurance;
+  b.sim.max_cycles = cfg.max_cycles;
+  b.area = cfg.area;
+  // the file's hash goes into the run's fingerprint: a changed config is a different run
+  std::ifstream in(config, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  b.source = config + " (" + hex64(fnv1a(text.str())) + ")";
+  if (!cfg.ignored_keys.empty()) {
+    std::string keys;
+    for (const std::string& k : cfg.ignored_keys) keys += (keys.empty() ? "" : ", ") + k;
+    err << "dta: " << config << ": ignored keys without meaning here: " << keys << "\n";
+  }
+  return b;
+}
+
+}  // namespace
+
+std::vector<GeneratorFamily> parse_family_list(const std::string& text, Area area) {
+  std::vector<GeneratorFamily> out;
+  for (std::string item : split_names(text)) {
+    bool central = false;
+    for (const char* suffix : {"_central", "-central", "_CENTRAL", "-CENTRAL"}) {
+      const std::string s(suffix);
+      if (item.size() > s.size() && item.compare(item.size() - s.size(), s.size(), s) == 0) {
+        central = true;
+        item.resize(item.size() - s.size());
+      }
+    }
+    out.push_back(parse_capability_mode(item, central, area));
+  }
+  if (out.empty()) throw Error("--family: the list is empty");
+  return out;
+}
+
+void apply_setting(TunedSetting& t, const std::string& assignment) {
+  const std::size_t eq = assignment.find('=');
+  if (eq == std::string::npos) throw Error("--set '" + assignment + "': the form is NAME=VALUE, e.g. m=200");
+  const TunedParam p = parse_tuned_param(assignment.substr(0, eq));
+  const double v = to_double(assignment.substr(eq + 1), "--set " + assignment.substr(0, eq));
+  UtilityParams& u = t.utility;
+  switch (p) {
+    case TunedParam::WeightProximity: u.weights.proximity = v; break;
+    case TunedParam::WeightPriority: u.weights.priority = v; break;
+    case TunedParam::WeightSuitability: u.weights.suitability = v; break;
+    case TunedParam::WeightRarity: u.weights.rarity = v; break;
+    case TunedParam::SigmoidM: u.sigmoid_m = v; break;
+    case TunedParam::SigmoidS: u.sigmoid_s = v; break;
+    case TunedParam::DMax: u.d_max = v; break;
+    case TunedParam::CnpPeriod:
+      if (v < 1 || v != std::floor(v)) throw Error("--set cnp_period: must be a positive integer");
+      t.cnp_period = static_cast<int>(v);
+      break;
+  }
+}
+
+void apply_bound(ParamSpace& space, const std::string& text) {
+  const std::size_t eq = text.find('='), colon = text.find(':');
+  if (eq == std::string::npos || colon == std::string::npos || colon < eq) {
+    throw Error("--bound '" + text + "': the form is NAME=LO:HI, e.g. m=0:500");
+  }
+  const TunedParam p = parse_tuned_param(text.substr(0, eq));
+  const ParamBounds b{to_double(text.substr(eq + 1, colon - eq - 1), "--bound " + text),
+                      to_double(text.substr(colon + 1), "--bound " + text)};
+  switch (p) {
+    case TunedParam::SigmoidM: space.m_bounds = b; break;
+    case TunedParam::SigmoidS: space.s_bounds = b; break;
+    case TunedParam::DMax: space.d_max_bounds = b; break;
+    case TunedParam::CnpPeriod: space.cnp_period_bounds = b; break;
+    default: throw Error("--bound '" + text + "': weights have no bounds of their own; use --weight-floor");
+  }
+}
+
+void run_tune_study(const TuneStudyArgs& a, const std::string& data_dir, std::ostream& out, std::ostream& err) {
+  const BaseConfig base = read_base(a.config, err);
+  TuneOptions o;
+  o.space.base.utility = base.sim.utility;
+  o.space.base.cnp_period = base.sim.cnp_auction_period;
+  for (const std::string& s : a.sets) apply_setting(o.space.base, s);
+  o.space.free.fill(false);
+  for (const std::string& name : split_names(a.free)) {
+    if (name == "weights") {
+      for (int i = 0; i < 4; ++i) o.space.free[static_cast<std::size_t>(i)] = true;
+    } else {
+      o.space.free[static_cast<std::size_t>(parse_tuned_param(name))] = true;
+    }
+  }
+  for (const std::string& b : a.bounds) apply_bound(o.space, b);
+  o.space.weight_floor = a.weight_floor;
+  if (a.simplex == "stick") o.space.encoding = SimplexEncoding::StickBreaking;
+  else if (a.simplex == "equality") o.space.encoding = SimplexEncoding::Equality;
+  else throw Error("--simplex must be 'stick' or 'equality', got '" + a.simplex + "'");
+  o.objective = parse_objective(a.objective);
+  o.search.algorithm = parse_algorithm(a.algorithm);
+  o.search.local = parse_algorithm(a.local);
+  o.search.global_share = a.global_share;
+  o.search.budget = a.budget;
+  o.pools.families = parse_family_list(a.family, base.area);
+  o.pools.task_counts = to_counts(a.tasks, "--tasks");
+  o.pools.robot_counts = to_counts(a.robots, "--robots");
+  o.train = a.train;
+  o.validation = a.validation;
+  o.test = a.test;
+  o.candidates = a.candidates;
+  o.repeat = a.repeat;
+  o.bootstrap = a.bootstrap;
+  o.random_reference = !a.no_random;
+  o.seed = a.seed;
+  o.out_dir = a.out;
+  const AllocatorKind allocator = parse_allocator(a.allocator);
+  SimOptions sim = base.sim;
+  sim.utility = o.space.base.utility;
+  sim.cnp_auction_period = o.space.base.cnp_period;
+  o.settings_text = "allocator " + std::string(to_string(allocator)) + "\nconfig " + base.source + "\nsim speed " +
+                    std::to_string(sim.default_speed) + " endurance " + std::to_string(sim.endurance) + " cycles " +
+                    std::to_string(sim.max_cycles);
+  o.validate();
+  if (o.test < 1000) err << "dta tune: note: a test pool of " << o.test << " scenarios is below the recommended 1000\n";
+  const CapabilityData data = CapabilityData::load(data_dir);
+  SimPoolEvaluator evaluator(data, sim, allocator, o.objective, a.threads);
+  const TuneReport r = run_tuning(o, evaluator);
+  out << r.markdown << "\n";
+  char line[400];
+  std::snprintf(line, sizeof line,
+                "tune: %d evaluations logged in %.2f s wall time on %d threads; outputs in %s (result.json, report.md, "
+                "evaluations*.csv, timing.json)\n",
+                r.evaluations, r.wall_seconds,
+                a.threads > 0 ? a.threads : static_cast<int>(std::thread::hardware_concurrency()), a.out.c_str());
+  out << line;
+}
+
+void run_eval_study(const EvalStudyArgs& a, const std::string& data_dir, std::ostream& out, std::ostream& err) {
+  const BaseConfig base = read_base(a.config, err);
+  TunedSetting t;
+  t.utility = base.sim.utility;
+  t.cnp_period = base.sim.cnp_auction_period;
+  for (const std::string& s : a.sets) apply_setting(t, s);
+  if (a.normalize) t.utility.weights = t.utility.weights.normalized();
+  t.utility.validate();
+  const ObjectiveSpec objective = parse_objective(a.objective);
+  const AllocatorKind allocator = parse_allocator(a.allocator);
+  const CapabilityData data = CapabilityData::load(data_dir);
+  Scenario scenario;
+  std::uint64_t scenario_seed_value = 0;
+  if (!a.scenario.empty()) {
+    scenario = read_scenario_file(a.scenario, base.area);
+    scenario_seed_value = fnv1a(a.scenario);
+  } else {
+    const std::vector<GeneratorFamily> f = parse_family_list(a.family, base.area);
+    if (f.size() != 1) throw Error("eval: --family takes one family");
+    if (a.tasks < 1 || a.robots < 1 || a.index < 0) throw Error("eval: --tasks, --robots >= 1 and --index >= 0");
+    const ScenarioKey key{f.front(), a.tasks, a.robots, a.index};
+    scenario_seed_value = scenario_seed(key, a.seed);
+    scenario = generate_scenario_from_seed(key, scenario_seed_value, data);
+  }
+  const std::uint64_t rs = a.run_seed ? *a.run_seed : derive_seed(scenario_seed_value, {seed_streams::kRun});
+  Metrics m;
+  const std::optional<double> j = evaluate_one(scenario, data, base.sim, allocator, t, objective, rs, &m);
+  // "%.17g": every double reads back exactly
+  auto exact = [](double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    return std::string(buf);
+  };
+  out << "setting " << describe(t) << "\n";
+  out << "pct_complete " << exact(m.pct_complete) << "\nfairness " << exact(m.fairness) << "\ncommunications "
+      << static_cast<long long>(m.messages) << "\n";
+  if (m.utility_achieved) out << "utility_achieved " << exact(*m.utility_achieved) << "\n";
+  if (m.distance_per_task) out << "distance_per_task " << exact(*m.distance_per_task) << "\n";
+  if (m.reactivity) out << "reactivity " << exact(*m.reactivity) << "\n";
+  // irace minimises: -J for a maximised objective; an undefined objective is a large cost
+  if (!j) err << "dta eval: the objective is undefined for this run (no task completed)\n";
+  const double cost = j ? (objective.maximize() ? -*j : *j) : 1e12;
+  out << exact(cost) << "\n";
+}
+
+}  // namespace dta
