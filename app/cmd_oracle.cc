@@ -1,50 +1,21 @@
 // `dta oracle`, `dta gap`, `dta hardness`: plans of the oracles, optimality gaps of the
 // allocators against valid bounds, and how hard the instances are (docs/model.md#models-oracles-and-bounds).
 #include <iostream>
-#include <sstream>
 
 #include "app/cli_util.h"
 #include "app/commands.h"
-#include "model/lists.h"
 #include "benchmarks/gap_runner.h"
 #include "benchmarks/hardness_runner.h"
-#include "model/error.h"
-#include "model/generator.h"
 #include "oracle/oracles.h"
 
 namespace dta::app {
 
 namespace {
 
-// "a,b,,c" -> {a, b, c}
-std::vector<std::string> name_list(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    if (!item.empty()) out.push_back(item);
-  }
-  return out;
-}
-
 // ---------------------------------------------------------------------------------------------
 // the flags shared by the three commands
 
-struct ModelFlags {
-  std::string profit = "count";
-  double endurance = 1500.0;
-  int max_cycles = 10000;
-  double resolution = 0.01;
-  std::int64_t node_limit = 500'000;
-  std::int64_t mkp_node_limit = 200;
-  double time_limit = 0.0;
-  int lagrangian_iterations = 300;
-  int integer_iterations = 30;
-  int route_tasks = 14;
-  int route_robots = 3;
-};
-
-void add_model_flags(CLI::App* cmd, ModelFlags& f) {
+void add_model_flags(CLI::App* cmd, OracleFlags& f) {
   cmd->add_option("--profit", f.profit, "what a task is worth: count (1) or priority (60/p)")->default_val("count");
   cmd->add_option("--endurance", f.endurance, "E: every robot's travel budget (distance units)")->default_val(1500.0);
   cmd->add_option("--max-cycles", f.max_cycles, "horizon of the runs and of the route oracle (cycles)")->default_val(10000);
@@ -73,24 +44,6 @@ void add_model_flags(CLI::App* cmd, ModelFlags& f) {
   cmd->add_option("--route-max-robots", f.route_robots, "route oracle: the most robots it takes (<= 8)")->default_val(3);
 }
 
-OracleOptions oracle_options(const ModelFlags& f) {
-  OracleOptions o;
-  o.model.profit = parse_profit_kind(f.profit);
-  o.model.endurance = f.endurance;
-  o.model.resolution = f.resolution;
-  o.exact.node_limit = f.node_limit;
-  o.exact.time_limit_seconds = f.time_limit;
-  o.exact.lagrangian_iterations = f.lagrangian_iterations;
-  o.exact.integer_iterations = f.integer_iterations;
-  o.exact.mkp.node_limit = f.mkp_node_limit;
-  o.exact.mkp.time_limit_seconds = f.time_limit;
-  o.route.max_tasks = f.route_tasks;
-  o.route.max_robots = f.route_robots;
-  o.max_cycles = f.max_cycles;
-  o.validate();
-  return o;
-}
-
 // ---------------------------------------------------------------------------------------------
 // dta oracle
 
@@ -98,7 +51,7 @@ struct OracleArgs {
   std::string scenario;
   std::string oracle = "firstfit";
   bool json = false;
-  ModelFlags model;
+  OracleFlags model;
 };
 
 void run_oracle(const OracleArgs& a, const GlobalOptions& global) {
@@ -106,140 +59,10 @@ void run_oracle(const OracleArgs& a, const GlobalOptions& global) {
   const UtilityFunction utility(UtilityParams{}, data);
   const Scenario s = read_scenario_file(a.scenario);
   const OracleKind kind = parse_oracle(a.oracle);
-  const OracleOptions o = oracle_options(a.model);
+  const OracleOptions o = oracle_options_of(a.model);
   const OracleResult r = make_oracle_plan(kind, s, utility, o);
   check_plan(r.plan, s);
-  const std::string status = kind == OracleKind::FirstFit ? "heuristic" : std::string(solvers::to_string(r.status));
-  if (a.json) {
-    std::cout << "{\"oracle\": \"" << to_string(kind) << "\", \"profit\": \"" << to_string(o.model.profit)
-              << "\", \"objective\": " << r.objective << ", \"status\": \"" << status << "\"";
-    if (r.upper_bound) std::cout << ", \"upper_bound\": " << *r.upper_bound;
-    std::cout << ", \"nodes\": " << r.nodes << ", \"plan\": [";
-    for (std::size_t j = 0; j < r.plan.robots.size(); ++j) {
-      std::cout << (j ? ", " : "") << "[";
-      for (std::size_t k = 0; k < r.plan.robots[j].size(); ++k) std::cout << (k ? ", " : "") << r.plan.robots[j][k].value;
-      std::cout << "]";
-    }
-    std::cout << "]}\n";
-    return;
-  }
-  for (std::size_t j = 0; j < r.plan.robots.size(); ++j) {
-    std::cout << "UAV<" << j << ">:";
-    for (TaskId t : r.plan.robots[j]) std::cout << " T<" << t.value << ">";
-    std::cout << "\n";
-  }
-  std::cout << "objective: " << r.objective << " (" << to_string(o.model.profit) << ", " << r.plan.task_count() << " of "
-            << s.tasks().size() << " tasks)\n";
-  std::cout << "status: " << status;
-  if (r.upper_bound) std::cout << ", upper bound " << *r.upper_bound;
-  if (kind == OracleKind::Exact) std::cout << (r.solved_as_mkp ? ", solved as an MKP" : ", solved as a generalised assignment");
-  std::cout << ", nodes " << r.nodes << "\n";
-}
-
-// ---------------------------------------------------------------------------------------------
-// dta gap, dta hardness
-
-struct GapArgs {
-  std::vector<std::string> scenarios;
-  std::string family;
-  bool central = false;
-  std::string tasks = "1,2,5,10";
-  std::string robots = "1,2,5";
-  int count = 10;
-  std::uint64_t seed = 1;
-  int threads = 0;
-  std::string out;
-  std::string allocators = "uf,rs,cnp,ks-firstfit,ks-exact,ks-route";
-  bool no_lp = false;
-  ModelFlags model;
-};
-
-// the study the flags describe: its scenarios (files, or a generated set), columns and options
-GapStudySpec gap_spec(const GapArgs& a) {
-  GapStudySpec spec;
-  spec.bounds.oracle = oracle_options(a.model);
-  spec.bounds.mkp.node_limit = a.model.mkp_node_limit;
-  spec.bounds.mkp.time_limit_seconds = a.model.time_limit;
-  spec.bounds.lp = !a.no_lp;
-  spec.sim.endurance = a.model.endurance;
-  spec.sim.max_cycles = a.model.max_cycles;
-  spec.allocators = name_list(a.allocators);
-  spec.files = a.scenarios;
-  spec.threads = a.threads;
-  if (!a.family.empty()) {
-    GeneratorOptions g;
-    // with files too, an empty generator: run_gap_study refuses the pair
-    if (a.scenarios.empty()) {
-      g.family = parse_capability_mode(a.family, a.central);
-      g.task_counts = parse_count_list(a.tasks, "--tasks");
-      g.robot_counts = parse_count_list(a.robots, "--robots");
-      g.count = a.count;
-      g.seed = a.seed;
-    }
-    spec.generate = g;
-  }
-  return spec;
-}
-
-struct ReduceArgs {
-  std::string file;
-  std::string write_scenario;
-  std::string classes = "unc,wcor,scor,iscor,ss";
-  std::string n = "6,10,14";
-  std::string m = "1,2,3";
-  int count = 10;
-  std::uint64_t seed = 1;
-  std::string profit = "count";
-  std::int64_t range = 100;
-  std::string out;
-};
-
-void run_reduce(const ReduceArgs& a, const GlobalOptions& global) {
-  const CapabilityData data = load_data(global);
-  if (!a.file.empty()) {
-    run_reduction_file(a.file, a.write_scenario, data, std::cout);
-    return;
-  }
-  ReductionStudySpec s;
-  s.priority = parse_profit_kind(a.profit) == ProfitKind::Priority;
-  s.classes = name_list(a.classes);
-  s.n = parse_count_list(a.n, "--n");
-  s.m = parse_count_list(a.m, "--m");
-  s.count = a.count;
-  s.seed = a.seed;
-  s.range = a.range;
-  s.out = a.out;
-  run_reduction_study(s, data, std::cout);
-}
-
-struct GrowthArgs {
-  std::string classes = "unc,wcor,scor,iscor,ss";
-  std::string n = "20,40,80,160";
-  std::string m = "2,5,10";
-  int count = 5;
-  std::uint64_t seed = 1;
-  std::int64_t range = 1000;
-  std::int64_t node_limit = 1'000'000;
-  double time_limit = 2.0;
-  std::string capacities = "sim";
-  std::string solvers = "mkp";
-  std::string out;
-};
-
-void run_growth(const GrowthArgs& a) {
-  GrowthStudySpec s;
-  s.solvers = name_list(a.solvers);
-  s.classes = name_list(a.classes);
-  s.capacities = a.capacities;
-  s.n = parse_count_list(a.n, "--n");
-  s.m = parse_count_list(a.m, "--m");
-  s.count = a.count;
-  s.seed = a.seed;
-  s.range = a.range;
-  s.node_limit = a.node_limit;
-  s.time_limit = a.time_limit;
-  s.out = a.out;
-  run_growth_study(s, std::cout);
+  std::cout << format_oracle_plan(kind, r, s, o.model.profit, a.json);
 }
 
 }  // namespace
@@ -257,7 +80,7 @@ void add_oracle_commands(CLI::App& root, const GlobalOptions& global) {
   }
   // dta gap
   {
-    auto a = std::make_shared<GapArgs>();
+    auto a = std::make_shared<GapFlags>();
     CLI::App* cmd = root.add_subcommand(
         "gap", "optimality gaps: each allocator's completed value against the best valid upper bound, per scenario");
     cmd->add_option("SCENARIO", a->scenarios, "scenario files (or generate with --family)");
@@ -276,7 +99,7 @@ void add_oracle_commands(CLI::App& root, const GlobalOptions& global) {
     add_model_flags(cmd, a->model);
     cmd->callback([a, &global] {
       const CapabilityData data = load_data(global);
-      const GapStudy study = run_gap_study(gap_spec(*a), data);
+      const GapStudy study = run_gap_study(gap_spec_of(*a), data);
       check_gap_chain(study);
       write_gap_outputs(study, a->out);
       std::cout << gap_markdown(study);
@@ -287,7 +110,7 @@ void add_oracle_commands(CLI::App& root, const GlobalOptions& global) {
     CLI::App* hard = root.add_subcommand("hardness", "how hard the instances are: the MKP reduction, solver growth, gaps");
     hard->require_subcommand(1);
 
-    auto r = std::make_shared<ReduceArgs>();
+    auto r = std::make_shared<ReductionFlags>();
     CLI::App* red = hard->add_subcommand(
         "reduce", "the reduction of docs/model.md#knapsack-view: MKP instances become one-base scenarios; the exact oracle must return the MKP optimum");
     red->add_option("--file", r->file, "one MKP instance file (solvers/instance_io.h) instead of generated ones")
@@ -302,9 +125,9 @@ void add_oracle_commands(CLI::App& root, const GlobalOptions& global) {
     red->add_option("--profit", r->profit, "count (equal profits) or priority (profits 60/p, p random)")->default_val("count");
     red->add_option("--range", r->range, "weights up to about this (distance units)")->default_val(100);
     red->add_option("--out", r->out, "write reduction.csv here");
-    red->callback([r, &global] { run_reduce(*r, global); });
+    red->callback([r, &global] { run_reduction_command(*r, load_data(global), std::cout); });
 
-    auto g = std::make_shared<GrowthArgs>();
+    auto g = std::make_shared<GrowthFlags>();
     CLI::App* gr = hard->add_subcommand("growth", "runtime and nodes of the exact solvers against n, m and the class");
     gr->add_option("--class", g->classes, "instance classes, comma separated")->default_val("unc,wcor,scor,iscor,ss");
     gr->add_option("--n", g->n, "item counts")->default_val("20,40,80,160");
@@ -318,9 +141,9 @@ void add_oracle_commands(CLI::App& root, const GlobalOptions& global) {
     gr->add_option("--solver", g->solvers, "solvers, comma separated: mkp (solve_mkp), gap (solve_gap's own search)")
         ->default_val("mkp");
     gr->add_option("--out", g->out, "write growth.csv here");
-    gr->callback([g] { run_growth(*g); });
+    gr->callback([g] { run_growth_command(*g, std::cout); });
 
-    auto o = std::make_shared<GapArgs>();
+    auto o = std::make_shared<GapFlags>();
     CLI::App* on = hard->add_subcommand(
         "online", "the online allocators' gap against hardness: tasks per robot, central start or not");
     on->add_option("--family", o->family, "ANY, MULTI or a capability")->default_val("ANY");
@@ -334,9 +157,9 @@ void add_oracle_commands(CLI::App& root, const GlobalOptions& global) {
     add_model_flags(on, o->model);
     on->callback([o, &global] {
       const CapabilityData data = load_data(global);
-      GapArgs args = *o;
+      GapFlags args = *o;
       args.allocators = "uf,rs,cnp,ks-firstfit,ks-exact";
-      run_online_study(gap_spec(args), data, std::cout, o->out);
+      run_online_study(gap_spec_of(args), data, std::cout, o->out);
     });
   }
 }

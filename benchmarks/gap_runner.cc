@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <sstream>
 
 #include "model/error.h"
 #include "model/file_io.h"
+#include "model/lists.h"
 #include "model/random.h"
 #include "model/seed_streams.h"
 #include "oracle/oracles.h"
@@ -71,6 +73,81 @@ AllocatorColumn parse_column(const std::string& name) {
   const AllocatorKind k = parse_allocator(name);
   if (k == AllocatorKind::Knapsack) return {k, OracleKind::FirstFit};
   return {k, std::nullopt};
+}
+
+OracleOptions oracle_options_of(const OracleFlags& f) {
+  OracleOptions o;
+  o.model.profit = parse_profit_kind(f.profit);
+  o.model.endurance = f.endurance;
+  o.model.resolution = f.resolution;
+  o.exact.node_limit = f.node_limit;
+  o.exact.time_limit_seconds = f.time_limit;
+  o.exact.lagrangian_iterations = f.lagrangian_iterations;
+  o.exact.integer_iterations = f.integer_iterations;
+  o.exact.mkp.node_limit = f.mkp_node_limit;
+  o.exact.mkp.time_limit_seconds = f.time_limit;
+  o.route.max_tasks = f.route_tasks;
+  o.route.max_robots = f.route_robots;
+  o.max_cycles = f.max_cycles;
+  o.validate();
+  return o;
+}
+
+std::string format_oracle_plan(OracleKind kind, const OracleResult& r, const Scenario& s, ProfitKind profit,
+                               bool json) {
+  const std::string status = kind == OracleKind::FirstFit ? "heuristic" : std::string(solvers::to_string(r.status));
+  std::ostringstream out;
+  if (json) {
+    out << "{\"oracle\": \"" << to_string(kind) << "\", \"profit\": \"" << to_string(profit)
+        << "\", \"objective\": " << r.objective << ", \"status\": \"" << status << "\"";
+    if (r.upper_bound) out << ", \"upper_bound\": " << *r.upper_bound;
+    out << ", \"nodes\": " << r.nodes << ", \"plan\": [";
+    for (std::size_t j = 0; j < r.plan.robots.size(); ++j) {
+      out << (j ? ", " : "") << "[";
+      for (std::size_t k = 0; k < r.plan.robots[j].size(); ++k) out << (k ? ", " : "") << r.plan.robots[j][k].value;
+      out << "]";
+    }
+    out << "]}\n";
+    return out.str();
+  }
+  for (std::size_t j = 0; j < r.plan.robots.size(); ++j) {
+    out << "UAV<" << j << ">:";
+    for (TaskId t : r.plan.robots[j]) out << " T<" << t.value << ">";
+    out << "\n";
+  }
+  out << "objective: " << r.objective << " (" << to_string(profit) << ", " << r.plan.task_count() << " of "
+      << s.tasks().size() << " tasks)\n";
+  out << "status: " << status;
+  if (r.upper_bound) out << ", upper bound " << *r.upper_bound;
+  if (kind == OracleKind::Exact) out << (r.solved_as_mkp ? ", solved as an MKP" : ", solved as a generalised assignment");
+  out << ", nodes " << r.nodes << "\n";
+  return out.str();
+}
+
+GapStudySpec gap_spec_of(const GapFlags& a) {
+  GapStudySpec spec;
+  spec.bounds.oracle = oracle_options_of(a.model);
+  spec.bounds.mkp.node_limit = a.model.mkp_node_limit;
+  spec.bounds.mkp.time_limit_seconds = a.model.time_limit;
+  spec.bounds.lp = !a.no_lp;
+  spec.sim.endurance = a.model.endurance;
+  spec.sim.max_cycles = a.model.max_cycles;
+  spec.allocators = split_names(a.allocators);
+  spec.files = a.scenarios;
+  spec.threads = a.threads;
+  if (!a.family.empty()) {
+    GeneratorOptions g;
+    // with files too, an empty generator: run_gap_study refuses the pair
+    if (a.scenarios.empty()) {
+      g.family = parse_capability_mode(a.family, a.central);
+      g.task_counts = parse_count_list(a.tasks, "--tasks");
+      g.robot_counts = parse_count_list(a.robots, "--robots");
+      g.count = a.count;
+      g.seed = a.seed;
+    }
+    spec.generate = g;
+  }
+  return spec;
 }
 
 GapStudy run_gap_study(const GapStudySpec& spec, const CapabilityData& data) {

@@ -24,6 +24,46 @@
 
 namespace dta {
 
+// The oracle and model flags that `dta oracle`, `dta gap` and `dta hardness online` share,
+// as given (the defaults are the flags' defaults).
+struct OracleFlags {
+  std::string profit = "count";
+  double endurance = 1500.0;
+  int max_cycles = 10000;
+  double resolution = 0.01;
+  std::int64_t node_limit = 500'000;
+  std::int64_t mkp_node_limit = 200;
+  double time_limit = 0.0;
+  int lagrangian_iterations = 300;
+  int integer_iterations = 30;
+  int route_tasks = 14;
+  int route_robots = 3;
+};
+
+// the oracle options the flags give, validated (throws dta::Error naming the bad field)
+OracleOptions oracle_options_of(const OracleFlags& flags);
+
+// `dta oracle`'s output: one "UAV<j>: T<..> ..." line per robot, the objective and the status
+// lines, or all of it as one JSON line; firstfit's status is "heuristic"
+std::string format_oracle_plan(OracleKind kind, const OracleResult& result, const Scenario& scenario,
+                               ProfitKind profit, bool json);
+
+// The flags of `dta gap` and `dta hardness online`, as given.
+struct GapFlags {
+  std::vector<std::string> scenarios;
+  std::string family;  // empty: the files
+  bool central = false;
+  std::string tasks = "1,2,5,10";
+  std::string robots = "1,2,5";
+  int count = 10;
+  std::uint64_t seed = 1;
+  int threads = 0;
+  std::string out;
+  std::string allocators = "uf,rs,cnp,ks-firstfit,ks-exact,ks-route";
+  bool no_lp = false;
+  OracleFlags model;
+};
+
 // What a gap study runs.
 struct GapStudySpec {
   std::vector<std::string> files;  // scenario files; empty: the generated scenarios of `generate`
@@ -50,6 +90,10 @@ std::int64_t completed_profit(const RunResult& run, ProfitKind profit);
 // thread count; the runs of a scenario share the seed derive_seed(scenario seed,
 // {seed_streams::kGap}). Throws dta::Error on a bad spec or scenario.
 GapStudy run_gap_study(const GapStudySpec& spec, const CapabilityData& data);
+
+// the study the flags describe: its scenarios (the files, or a generated set), columns and
+// options; throws dta::Error on a bad list or option
+GapStudySpec gap_spec_of(const GapFlags& flags);
 
 // The chain every row must satisfy (achieved <= best bound); a violation is a bug worth
 // stopping for: throws dta::Error naming the scenario, the column and the bound.

@@ -7,6 +7,8 @@
 
 #include "model/error.h"
 #include "model/file_io.h"
+#include "model/generator.h"
+#include "model/lists.h"
 #include "model/random.h"
 #include "oracle/oracles.h"
 #include "oracle/reduction.h"
@@ -208,6 +210,39 @@ void run_growth_study(const GrowthStudySpec& a, std::ostream& table) {
     }
   }
   write_csv(a.out, "growth.csv", csv.str());
+}
+
+void run_reduction_command(const ReductionFlags& a, const CapabilityData& data, std::ostream& out) {
+  if (!a.file.empty()) {
+    run_reduction_file(a.file, a.write_scenario, data, out);
+    return;
+  }
+  ReductionStudySpec s;
+  s.priority = parse_profit_kind(a.profit) == ProfitKind::Priority;
+  s.classes = split_names(a.classes);
+  s.n = parse_count_list(a.n, "--n");
+  s.m = parse_count_list(a.m, "--m");
+  s.count = a.count;
+  s.seed = a.seed;
+  s.range = a.range;
+  s.out = a.out;
+  run_reduction_study(s, data, out);
+}
+
+void run_growth_command(const GrowthFlags& a, std::ostream& table) {
+  GrowthStudySpec s;
+  s.solvers = split_names(a.solvers);
+  s.classes = split_names(a.classes);
+  s.capacities = a.capacities;
+  s.n = parse_count_list(a.n, "--n");
+  s.m = parse_count_list(a.m, "--m");
+  s.count = a.count;
+  s.seed = a.seed;
+  s.range = a.range;
+  s.node_limit = a.node_limit;
+  s.time_limit = a.time_limit;
+  s.out = a.out;
+  run_growth_study(s, table);
 }
 
 }  // namespace dta

@@ -58,4 +58,36 @@ struct GrowthStudySpec {
 // (a cell the generator cannot fill says so); throws dta::Error on a bad spec.
 void run_growth_study(const GrowthStudySpec& spec, std::ostream& table);
 
+// The flags of `dta hardness reduce`, as given (lists comma separated): one --file through
+// run_reduction_file, else the generated study.
+struct ReductionFlags {
+  std::string file;
+  std::string write_scenario;
+  std::string classes = "unc,wcor,scor,iscor,ss";
+  std::string n = "6,10,14";
+  std::string m = "1,2,3";
+  int count = 10;
+  std::uint64_t seed = 1;
+  std::string profit = "count";  // count or priority
+  std::int64_t range = 100;
+  std::string out;
+};
+void run_reduction_command(const ReductionFlags& flags, const CapabilityData& data, std::ostream& out);
+
+// The flags of `dta hardness growth`, as given (lists comma separated).
+struct GrowthFlags {
+  std::string classes = "unc,wcor,scor,iscor,ss";
+  std::string n = "20,40,80,160";
+  std::string m = "2,5,10";
+  int count = 5;
+  std::uint64_t seed = 1;
+  std::int64_t range = 1000;
+  std::int64_t node_limit = 1'000'000;
+  double time_limit = 2.0;
+  std::string capacities = "sim";
+  std::string solvers = "mkp";
+  std::string out;
+};
+void run_growth_command(const GrowthFlags& flags, std::ostream& table);
+
 }  // namespace dta
