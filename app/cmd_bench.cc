@@ -3,13 +3,9 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
-#include <sstream>
 #include <thread>
 
 #include "app/allocator_flags.h"
@@ -18,7 +14,6 @@
 #include "model/lists.h"
 #include "benchmarks/suites.h"
 #include "plots/plots.h"
-#include "model/config.h"
 #include "model/error.h"
 #include "model/generator.h"
 #include "benchmarks/bench_results.h"
@@ -27,9 +22,6 @@
 namespace dta::app {
 
 namespace {
-
-
-
 
 struct GenerateArgs {
   std::vector<std::string> positional;  // TASKS ROBOTS CAPS CENTRAL (the study's form)
@@ -99,31 +91,7 @@ void run_bench_command(const BenchArgs& a, const GlobalOptions& global) {
   opts.scenarios_per_set = a.scenarios_per_set;
   opts.seed = a.seed;
   opts.scenarios_dir = a.scenarios;
-  if (!a.config.empty()) {
-    const StudyConfig cfg = read_config_file(a.config);
-    plot_methods = chart_methods_of(cfg.plot_methods);
-    opts.sim.utility = cfg.utility;
-    opts.sim.default_speed = cfg.default_speed;
-    opts.sim.endurance = cfg.endurance;
-    opts.sim.max_cycles = cfg.max_cycles;
-    opts.area = cfg.area;
-    std::ifstream in(a.config, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    opts.config_source = std::filesystem::path(a.config).filename().string() + " (" + hex64(fnv1a(text.str())) + ")";
-    if (!cfg.allocators.empty()) {
-      std::cerr << "dta bench: " << a.config << ": MobileRobotType is ignored; the suite '" << suite.name
-                << "' defines its allocators\n";
-    }
-    if (!cfg.scenario_files.empty()) {
-      std::cerr << "dta bench: " << a.config << ": ScenarioFileName is ignored (use --scenarios DIR)\n";
-    }
-    if (!cfg.ignored_keys.empty()) {
-      std::string keys;
-      for (const std::string& k : cfg.ignored_keys) keys += (keys.empty() ? "" : ", ") + k;
-      std::cerr << "dta bench: " << a.config << ": ignored keys without meaning here: " << keys << "\n";
-    }
-  }
+  if (!a.config.empty()) plot_methods = chart_methods_of(read_bench_config(a.config, suite, opts, std::cerr));
   apply_allocator_flags(a.allocator, opts.sim);
   HarnessOptions h;
   h.threads = a.threads;
@@ -159,9 +127,7 @@ void run_bench_command(const BenchArgs& a, const GlobalOptions& global) {
 
 void run_merge(const std::vector<std::string>& dirs, const std::string& out, bool quiet) {
   const BenchOutputs merged = merge_results(dirs);
-  std::error_code ec;
-  std::filesystem::create_directories(out, ec);
-  if (ec) throw Error(out + ": cannot create the folder: " + ec.message());
+  make_folder(out);
   write_outputs(out, merged);
   if (!quiet) std::cout << merged.tables_md << "\n";
   const std::size_t rows = static_cast<std::size_t>(std::count(merged.runs_csv.begin(), merged.runs_csv.end(), '\n')) - 1;

@@ -3,9 +3,13 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <map>
 
+#include "model/config.h"
 #include "model/error.h"
+#include "model/hash.h"
 #include "sim/allocator_registry.h"
 
 namespace dta {
@@ -230,6 +234,31 @@ void add_sim_settings(const SimOptions& o, std::vector<std::pair<std::string, st
 const std::vector<SuiteDef>& suites() {
   static const std::vector<SuiteDef> all = build_suites();
   return all;
+}
+
+std::vector<std::string> read_bench_config(const std::string& config, const SuiteDef& suite, SuiteRunOptions& opts,
+                                           std::ostream& err) {
+  const StudyConfig cfg = read_config_file(config);
+  opts.sim.utility = cfg.utility;
+  opts.sim.default_speed = cfg.default_speed;
+  opts.sim.endurance = cfg.endurance;
+  opts.sim.max_cycles = cfg.max_cycles;
+  opts.area = cfg.area;
+  std::ifstream in(config, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  opts.config_source = std::filesystem::path(config).filename().string() + " (" + hex64(fnv1a(text.str())) + ")";
+  if (!cfg.allocators.empty()) {
+    err << "dta bench: " << config << ": MobileRobotType is ignored; the suite '" << suite.name
+        << "' defines its allocators\n";
+  }
+  if (!cfg.scenario_files.empty()) err << "dta bench: " << config << ": ScenarioFileName is ignored (use --scenarios DIR)\n";
+  if (!cfg.ignored_keys.empty()) {
+    std::string keys;
+    for (const std::string& k : cfg.ignored_keys) keys += (keys.empty() ? "" : ", ") + k;
+    err << "dta bench: " << config << ": ignored keys without meaning here: " << keys << "\n";
+  }
+  return cfg.plot_methods;
 }
 
 const SuiteDef& find_suite(std::string_view name) {
