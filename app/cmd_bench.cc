@@ -1,6 +1,4 @@
 // `dta generate`, `dta bench`, `dta merge`: the study's scenario generator and experiments.
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -11,10 +9,8 @@
 #include "app/allocator_flags.h"
 #include "app/cli_util.h"
 #include "app/commands.h"
-#include "model/lists.h"
 #include "benchmarks/suites.h"
 #include "plots/plots.h"
-#include "model/error.h"
 #include "model/generator.h"
 #include "benchmarks/bench_results.h"
 #include "benchmarks/harness.h"
@@ -23,45 +19,14 @@ namespace dta::app {
 
 namespace {
 
+// `dta generate`: the generator's options from the flags, the files into --out
 struct GenerateArgs {
-  std::vector<std::string> positional;  // TASKS ROBOTS CAPS CENTRAL (the study's form)
-  std::string tasks;
-  std::string robots;
-  std::string caps;
-  bool central = false;
-  int count = 50;
-  std::uint64_t seed = 1;
-  std::string area;
+  GenerateFlags flags;
   std::string out = ".";
 };
 
 void run_generate(const GenerateArgs& a, const GlobalOptions& global) {
-  GeneratorOptions o;
-  std::string tasks = a.tasks, robots = a.robots, caps = a.caps;
-  bool central = a.central;
-  if (!a.positional.empty()) {
-    if (a.positional.size() != 4) {
-      throw Error("generate: the positional form is TASKS ROBOTS CAPS CENTRAL, e.g. `dta generate 1,2,5 1,2 BOMB 0` (got " +
-                  std::to_string(a.positional.size()) + " values)");
-    }
-    if (!tasks.empty() || !robots.empty() || !caps.empty() || central) {
-      throw Error("generate: give either the positional form or --tasks/--robots/--caps/--central, not both");
-    }
-    tasks = a.positional[0];
-    robots = a.positional[1];
-    caps = a.positional[2];
-    if (a.positional[3] == "1") central = true;
-    else if (a.positional[3] != "0") throw Error("generate: CENTRAL must be 0 or 1, got '" + a.positional[3] + "'");
-  }
-  if (tasks.empty()) tasks = "1,2,5,10,25,50,100";
-  if (robots.empty()) robots = "1,2,5,10";
-  if (caps.empty()) throw Error("generate: --caps is required (BOMB or another capability, ANY, MULTI)");
-  o.task_counts = parse_count_list(tasks, "tasks");
-  o.robot_counts = parse_count_list(robots, "robots");
-  o.family = parse_capability_mode(caps, central, a.area.empty() ? Area{} : parse_area(a.area));
-  o.count = a.count;
-  o.seed = a.seed;
-  o.validate();
+  const GeneratorOptions o = generator_options_of(a.flags);
   const CapabilityData data = load_data(global);
   const auto entries = generate_to_directory(o, data, a.out);
   std::cout << "wrote " << entries.size() << " scenarios (" << o.family.name() << ", seed " << o.seed
@@ -141,18 +106,18 @@ void add_bench_commands(CLI::App& root, const GlobalOptions& global) {
   auto gen_args = std::make_shared<GenerateArgs>();
   CLI::App* gen = root.add_subcommand(
       "generate", "write random scenarios (docs/model.md#scenario-generation) and a manifest (also the study's form: TASKS ROBOTS CAPS CENTRAL)");
-  gen->add_option("args", gen_args->positional, "the study's positional form: TASKS ROBOTS CAPS CENTRAL(0|1)");
+  gen->add_option("args", gen_args->flags.positional, "the study's positional form: TASKS ROBOTS CAPS CENTRAL(0|1)");
   // an option given with an empty value is an error, not the default
   const CLI::Validator not_empty([](std::string& v) { return v.empty() ? std::string("empty value") : std::string(); },
                                  "", "not empty");
-  gen->add_option("--tasks", gen_args->tasks, "task counts, comma separated (default 1,2,5,10,25,50,100)")
+  gen->add_option("--tasks", gen_args->flags.tasks, "task counts, comma separated (default 1,2,5,10,25,50,100)")
       ->check(not_empty);
-  gen->add_option("--robots", gen_args->robots, "robot counts, comma separated (default 1,2,5,10)")->check(not_empty);
-  gen->add_option("--caps", gen_args->caps, "BOMB or another capability (homogeneous), ANY, or MULTI")->check(not_empty);
-  gen->add_flag("--central", gen_args->central, "robots start at the area's centre");
-  gen->add_option("--count", gen_args->count, "scenarios per (tasks, robots) set")->default_val(50)->check(CLI::Range(1, 999999));
-  gen->add_option("--seed", gen_args->seed, "base seed")->default_val(1);
-  gen->add_option("--area", gen_args->area, "area WIDTHxHEIGHT (default 800x600)");
+  gen->add_option("--robots", gen_args->flags.robots, "robot counts, comma separated (default 1,2,5,10)")->check(not_empty);
+  gen->add_option("--caps", gen_args->flags.caps, "BOMB or another capability (homogeneous), ANY, or MULTI")->check(not_empty);
+  gen->add_flag("--central", gen_args->flags.central, "robots start at the area's centre");
+  gen->add_option("--count", gen_args->flags.count, "scenarios per (tasks, robots) set")->default_val(50)->check(CLI::Range(1, 999999));
+  gen->add_option("--seed", gen_args->flags.seed, "base seed")->default_val(1);
+  gen->add_option("--area", gen_args->flags.area, "area WIDTHxHEIGHT (default 800x600)");
   gen->add_option("--out", gen_args->out, "output folder (default: the current folder)");
   gen->callback([gen_args, &global] { run_generate(*gen_args, global); });
 

@@ -18,6 +18,7 @@
 #include <sstream>
 
 #include "model/error.h"
+#include "model/lists.h"
 #include "model/random.h"
 
 namespace dta {
@@ -313,6 +314,36 @@ std::vector<ManifestEntry> generate_to_directory(const GeneratorOptions& options
   }
   write_file_atomically(out_dir + "/manifest.csv", write_manifest(entries));
   return entries;
+}
+
+GeneratorOptions generator_options_of(const GenerateFlags& a) {
+  std::string tasks = a.tasks, robots = a.robots, caps = a.caps;
+  bool central = a.central;
+  if (!a.positional.empty()) {
+    if (a.positional.size() != 4) {
+      throw Error("generate: the positional form is TASKS ROBOTS CAPS CENTRAL, e.g. `dta generate 1,2,5 1,2 BOMB 0` (got " +
+                  std::to_string(a.positional.size()) + " values)");
+    }
+    if (!tasks.empty() || !robots.empty() || !caps.empty() || central) {
+      throw Error("generate: give either the positional form or --tasks/--robots/--caps/--central, not both");
+    }
+    tasks = a.positional[0];
+    robots = a.positional[1];
+    caps = a.positional[2];
+    if (a.positional[3] == "1") central = true;
+    else if (a.positional[3] != "0") throw Error("generate: CENTRAL must be 0 or 1, got '" + a.positional[3] + "'");
+  }
+  if (tasks.empty()) tasks = "1,2,5,10,25,50,100";
+  if (robots.empty()) robots = "1,2,5,10";
+  if (caps.empty()) throw Error("generate: --caps is required (BOMB or another capability, ANY, MULTI)");
+  GeneratorOptions o;
+  o.task_counts = parse_count_list(tasks, "tasks");
+  o.robot_counts = parse_count_list(robots, "robots");
+  o.family = parse_capability_mode(caps, central, a.area.empty() ? Area{} : parse_area(a.area));
+  o.count = a.count;
+  o.seed = a.seed;
+  o.validate();
+  return o;
 }
 
 }  // namespace dta

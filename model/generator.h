@@ -89,6 +89,22 @@ struct GeneratorOptions {
   void validate() const;
 };
 
+// The values of `dta generate`'s flags as given: the study's positional form TASKS ROBOTS CAPS
+// CENTRAL(0|1), or --tasks, --robots, --caps and --central (empty: not given), never both.
+struct GenerateFlags {
+  std::vector<std::string> positional;
+  std::string tasks;   // default 1,2,5,10,25,50,100
+  std::string robots;  // default 1,2,5,10
+  std::string caps;    // required
+  bool central = false;
+  int count = 50;
+  std::uint64_t seed = 1;
+  std::string area;  // WIDTHxHEIGHT, empty: 800x600
+};
+
+// the generator options the flags give, validated; throws dta::Error naming the form or flag
+GeneratorOptions generator_options_of(const GenerateFlags& flags);
+
 // One generated file as listed in the manifest.
 struct ManifestEntry {
   std::string file;    // file name inside the folder

@@ -320,5 +320,26 @@ TEST(Generator, ManifestErrorsNameTheLine) {
   std::filesystem::remove(path);
 }
 
+TEST(GeneratorOptionsOf, ReadsThePositionalFormOrTheFlagsButNotBoth) {
+  GenerateFlags f;
+  f.positional = {"1,2", "3", "BOMB", "1"};
+  const GeneratorOptions o = generator_options_of(f);
+  EXPECT_EQ(o.task_counts, (std::vector<int>{1, 2}));
+  EXPECT_EQ(o.robot_counts, (std::vector<int>{3}));
+  EXPECT_TRUE(o.family.central);
+  f.caps = "ANY";
+  EXPECT_THROW(generator_options_of(f), Error);  // both forms
+  f.positional = {"1", "1", "BOMB", "2"};
+  f.caps.clear();
+  EXPECT_THROW(generator_options_of(f), Error);  // CENTRAL is 0 or 1
+  GenerateFlags named;
+  EXPECT_THROW(generator_options_of(named), Error);  // --caps is required
+  named.caps = "MULTI";
+  named.area = "100x50";
+  const GeneratorOptions n = generator_options_of(named);
+  EXPECT_EQ(n.task_counts, (std::vector<int>{1, 2, 5, 10, 25, 50, 100}));
+  EXPECT_EQ(n.family.area.width, 100.0);
+}
+
 }  // namespace
 }  // namespace dta
