@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "model/config.h"
 #include "model/error.h"
 #include "model/file_io.h"
 #include "plots/gnuplot.h"
@@ -748,6 +749,42 @@ PlotReport plot_input(const std::vector<std::string>& inputs, PlotInput kind, co
       return draw_figures(tune_figures(read_tune_trace(tune_folder_of(inputs[0]))), options);
   }
   throw Error("plot: unknown input kind");
+}
+
+void run_plot_command(const PlotCommand& a, std::ostream& out, std::ostream& err) {
+  const PlotInput kind = a.kind == "auto" ? detect_plot_input(a.inputs.front()) : parse_plot_input(a.kind);
+  PlotOptions o;
+  if (!a.out.empty()) {
+    o.out_dir = a.out;
+  } else {
+    std::error_code ec;
+    const std::filesystem::path input(a.inputs.front());
+    const std::filesystem::path parent = input.parent_path();
+    o.out_dir = std::filesystem::is_directory(input, ec) ? (input / "plots").string()
+                                                          : ((parent.empty() ? "." : parent) / "plots").string();
+  }
+  o.format = parse_plot_format(a.format);
+  o.width = a.width;
+  o.height = a.height;
+  o.methods = a.methods;
+  if (!a.config.empty()) {
+    const StudyConfig cfg = read_config_file(a.config);
+    std::vector<std::string> ignored;
+    for (const std::string& m : chart_methods_of(cfg.plot_methods, &ignored)) o.methods.push_back(m);
+    if (!ignored.empty()) {
+      std::string names;
+      for (const std::string& n : ignored) names += (names.empty() ? "" : ", ") + n;
+      err << "dta plot: " << a.config << ": PlotMethodNames that are not charts are ignored: " << names << "\n";
+    }
+  }
+  if (kind != PlotInput::bench && !o.methods.empty()) {
+    throw Error("plot: --method and --config select charts of `dta bench` results, not of " + std::string(to_string(kind)) +
+                " input");
+  }
+  const PlotReport r = plot_input(a.inputs, kind, o);
+  out << "plot: " << r.images.size() << " " << to_string(kind) << " chart" << (r.images.size() == 1 ? "" : "s");
+  if (r.skipped) out << " (" << r.skipped << " without data left out)";
+  out << " in " << o.out_dir << " (script " << r.script << ")\n";
 }
 
 }  // namespace dta

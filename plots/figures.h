@@ -19,6 +19,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -134,5 +135,22 @@ std::vector<Figure> tune_figures(const TuneTrace& trace);
 PlotReport draw_figures(const std::vector<Figure>& figures, const PlotOptions& options);
 // The charts of `inputs` (one folder or file; gap: several, their rows together) of `kind`.
 PlotReport plot_input(const std::vector<std::string>& inputs, PlotInput kind, const PlotOptions& options);
+
+// The values of `dta plot`'s flags, as given.
+struct PlotCommand {
+  std::vector<std::string> inputs;  // at least one
+  std::string kind = "auto";        // auto: detect_plot_input of the first input
+  std::string out;                  // empty: INPUT/plots for a folder, plots beside a file
+  std::string format = "png";
+  std::string config;               // its PlotMethodNames.N that name charts join `methods`
+  std::vector<std::string> methods;
+  int width = 900;
+  int height = 600;
+};
+
+// `dta plot`: draws the charts of the inputs and writes "plot: N KIND charts in DIR (script
+// ...)" to `out`; notes on `err` the config's PlotMethodNames that are not charts. Throws
+// dta::Error when chart methods are given for input other than bench results.
+void run_plot_command(const PlotCommand& command, std::ostream& out, std::ostream& err);
 
 }  // namespace dta
