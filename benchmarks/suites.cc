@@ -11,6 +11,7 @@
 #include "model/error.h"
 #include "model/hash.h"
 #include "sim/allocator_registry.h"
+#include "sim/sim_setup.h"
 
 namespace dta {
 
@@ -239,10 +240,7 @@ const std::vector<SuiteDef>& suites() {
 std::vector<std::string> read_bench_config(const std::string& config, const SuiteDef& suite, SuiteRunOptions& opts,
                                            std::ostream& err) {
   const StudyConfig cfg = read_config_file(config);
-  opts.sim.utility = cfg.utility;
-  opts.sim.default_speed = cfg.default_speed;
-  opts.sim.endurance = cfg.endurance;
-  opts.sim.max_cycles = cfg.max_cycles;
+  apply_config(cfg, opts.sim);
   opts.area = cfg.area;
   std::ifstream in(config, std::ios::binary);
   std::ostringstream text;

@@ -8,14 +8,18 @@
 
 namespace dta {
 
+void apply_config(const StudyConfig& config, SimOptions& options) {
+  options.utility = config.utility;
+  options.default_speed = config.default_speed;
+  options.endurance = config.endurance;
+  options.max_cycles = config.max_cycles;
+}
+
 SimSetup read_sim_setup(const SimSetupFlags& f, std::ostream& err) {
   SimSetup s;
   if (!f.config.empty()) {
     const StudyConfig cfg = read_config_file(f.config, ConfigOptions{f.normalize_weights});
-    s.options.utility = cfg.utility;
-    s.options.default_speed = cfg.default_speed;
-    s.options.endurance = cfg.endurance;
-    s.options.max_cycles = cfg.max_cycles;
+    apply_config(cfg, s.options);
     s.area = cfg.area;
     for (const Located& a : cfg.allocators) {
       try {

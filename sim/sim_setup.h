@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "model/config.h"
 #include "model/geometry.h"
 #include "sim/run.h"
 
@@ -28,6 +29,10 @@ struct SimSetup {
   std::vector<std::string> allocators_from_config;  // names (empty: none given)
   std::vector<std::string> scenarios_from_config;   // paths, resolved against the config's folder
 };
+
+// Copies a configuration's simulator settings into `options`: the utility parameters, the
+// default speed, the endurance and the horizon (the area is the caller's: it is not an option).
+void apply_config(const StudyConfig& config, SimOptions& options);
 
 // Reads the configuration (its ignored keys are noted on `err`), checks its allocator names
 // ("file:line: ..." on a bad one), then applies the flags. The options are not validated yet:

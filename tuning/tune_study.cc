@@ -14,6 +14,7 @@
 #include "model/lists.h"
 #include "model/random.h"
 #include "model/seed_streams.h"
+#include "sim/sim_setup.h"
 #include "tuning/tuner.h"
 
 namespace dta {
@@ -53,10 +54,7 @@ BaseConfig read_base(const std::string& config, std::ostream& err) {
   BaseConfig b;
   if (config.empty()) return b;
   const StudyConfig cfg = read_config_file(config);
-  b.sim.utility = cfg.utility;
-  b.sim.default_speed = cfg.default_speed;
-  b.sim.endurance = cfg.endurance;
-  b.sim.max_cycles = cfg.max_cycles;
+  apply_config(cfg, b.sim);
   b.area = cfg.area;
   // the file's hash goes into the run's fingerprint: a changed config is a different run
   std::ifstream in(config, std::ios::binary);
