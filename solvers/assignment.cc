@@ -280,23 +280,18 @@ class JvSolver {
   std::vector<int> cols_;
 };
 
-// a + b rounded towards -infinity: the nearest double, stepped down when rounding went up.
-// TwoSum gives the rounding error e exactly (s + e == a + b), which needs IEEE arithmetic with
-// no fused multiply-add contraction (the build sets -ffp-contract=off)
+// TwoSum: the exact rounding error of s = fl(a + b), so that s + error == a + b exactly. Needs
+// IEEE arithmetic with no fused multiply-add contraction (the build sets -ffp-contract=off).
+double sum_error(double a, double b, double s) {
+  const double b_part = s - a;
+  return (a - (s - b_part)) + (b - b_part);
+}
+
+// a + b rounded towards -infinity: the nearest double, stepped down when rounding went up
 double add_down(double a, double b) {
   const double s = a + b;
   if (!std::isfinite(s)) return s;
-  const double b_part = s - a;
-  const double e = (a - (s - b_part)) + (b - b_part);
-  return e < 0.0 ? std::nextafter(s, -kInf) : s;
-}
-
-// true when a - b rounded to nearest, s, lies above the exact difference (TwoSum's error is
-// negative), so that s overstates a - b
-bool rounded_up(double a, double b, double s) {
-  const double b_part = a - s;
-  const double e = (a - (s + b_part)) + (b_part - b);
-  return e < 0.0;
+  return sum_error(a, b, s) < 0.0 ? std::nextafter(s, -kInf) : s;
 }
 
 // The certificate of a minimisation, n rows <= m columns. Whatever rounding did to the column
@@ -323,7 +318,7 @@ double certify(const Solver& solver, int n, int m, std::vector<double>& u, std::
       const double cij = Solver::at(row, j);
       const double d = cij - column_dual[j];
       if (d <= least && d < kInf) {
-        const bool up = rounded_up(cij, column_dual[j], d);
+        const bool up = sum_error(cij, -column_dual[j], d) < 0.0;  // d overstates c_ij - v_j
         least_rounded_up = d < least ? up : (least_rounded_up || up);
         least = d;
       }
@@ -344,18 +339,19 @@ double certify(const Solver& solver, int n, int m, std::vector<double>& u, std::
 // cycle, so the distances satisfy v_j <= v_a + c_ij - c_ia: with u_i = c_ia - v_a, every dual
 // constraint. Bellman-Ford rounds over all arcs, at most `rounds`; rounding in the lengths can
 // only cost tightness, never validity, since certify() repairs the result.
-template <class Cost>
-void potentials_from_assignment(const Cost& cost, int n, int m, const std::vector<int>& x, int rounds,
+template <class Solver>
+void potentials_from_assignment(const Solver& solver, int n, int m, const std::vector<int>& x, int rounds,
                                 std::vector<double>& v) {
   v.assign(static_cast<std::size_t>(m), 0.0);
   for (int round = 0; round < rounds; ++round) {
     bool changed = false;
     for (int i = 0; i < n; ++i) {
+      const double* row = solver.row(i);
       const int a = x[static_cast<std::size_t>(i)];
-      const double cia = cost(i, a);
+      const double cia = Solver::at(row, a);
       const double va = v[static_cast<std::size_t>(a)];
       for (int j = 0; j < m; ++j) {
-        const double cij = cost(i, j);
+        const double cij = Solver::at(row, j);
         if (cij == kInf) continue;
         const double through = va + (cij - cia);
         if (through < v[static_cast<std::size_t>(j)]) {
@@ -386,7 +382,6 @@ CoreResult solve_core(const double* c, int n, int m, const AssignmentOptions& op
   out.feasible = true;
   x = solver.row_to_col();
   v = solver.col_potentials();
-  const auto cost = [&solver](int i, int j) { return solver.cost(i, j); };
   double value = 0.0;
   double magnitude = 0.0;
   for (int i = 0; i < n; ++i) {
@@ -403,7 +398,7 @@ CoreResult solve_core(const double* c, int n, int m, const AssignmentOptions& op
     const int rounds = static_cast<int>(std::clamp(std::ldexp(1.0, 30) / arcs, 2.0, static_cast<double>(m) + 1.0));
     std::vector<double> u_exchange;
     std::vector<double> v_exchange;
-    potentials_from_assignment(cost, n, m, x, rounds, v_exchange);
+    potentials_from_assignment(solver, n, m, x, rounds, v_exchange);
     const double exchange_bound = certify(solver, n, m, u_exchange, v_exchange);
     if (exchange_bound > out.bound) {
       out.bound = exchange_bound;
