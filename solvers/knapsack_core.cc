@@ -23,7 +23,6 @@ namespace dta::solvers {
 using knapsack_internal::Clock;
 using knapsack_internal::i128;
 using knapsack_internal::Item;
-using knapsack_internal::more_efficient;
 using knapsack_internal::reduce_instance;
 using knapsack_internal::Reduced;
 using knapsack_internal::seconds_since;
@@ -31,8 +30,10 @@ using knapsack_internal::trivial_result;
 
 namespace {
 
-// ---------------------------------------------------------------------------------------------
-// the expanding core (minknap)
+// a is strictly more efficient than b: p_a / w_a > p_b / w_b
+bool more_efficient(const Item& a, const Item& b) {
+  return static_cast<i128>(a.p) * b.w > static_cast<i128>(b.p) * a.w;
+}
 
 // a DP state: profit and weight relative to nothing (absolute), and its history node
 struct State {

@@ -8,7 +8,6 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
-#include <utility>
 
 #include "model/error.h"
 #include "solvers/knapsack.h"
@@ -27,7 +26,6 @@ using knapsack_internal::trivial_result;
 namespace {
 
 // bit matrix DP on items[lo, hi) with capacity cap: appends the chosen items, returns the value
-
 std::int64_t dp_bit_matrix(const std::vector<Item>& items, std::size_t lo, std::size_t hi, std::int64_t cap,
                            std::vector<int>& chosen) {
   const auto width = static_cast<std::size_t>(cap) + 1;
@@ -130,8 +128,8 @@ namespace {
 
 // one item's step of the 0-1 DP over capacity for c in [lo, C): next[c] = max(value[c],
 // value[c - w] + p), row[c] = 1 where the item is taken. Branch-free so that it vectorises; on
-// x86-64 an AVX2 clone is chosen at run time when the processor has it (about 3x faster there,
-// measured on this project's machines: 64-bit compares need AVX2). Not under the thread
+// x86-64 an AVX2 clone is chosen at run time when the processor has it (64-bit compares
+// vectorise only with AVX2). Not under the thread
 // sanitizer: the clone's resolver runs while the program is loaded, before TSan's runtime is up,
 // and its instrumented code crashes every program linking this library.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_THREAD__)

@@ -13,15 +13,13 @@
 #include <vector>
 
 #include "solvers/knapsack.h"
+#include "solvers/solver_util.h"
 
 namespace dta::solvers::knapsack_internal {
 
-__extension__ typedef __int128 i128;
-using Clock = std::chrono::steady_clock;
-
-inline double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+using internal::Clock;
+using internal::i128;
+using internal::seconds_since;
 
 // the items that matter: weight in [1, c] and profit > 0; zero-weight profitable items are
 // always taken, the rest can never help
@@ -42,11 +40,6 @@ struct Reduced {
 };
 
 Reduced reduce_instance(const KnapsackInstance& instance);
-
-// a is strictly more efficient than b: p_a / w_a > p_b / w_b
-inline bool more_efficient(const Item& a, const Item& b) {
-  return static_cast<i128>(a.p) * b.w > static_cast<i128>(b.p) * a.w;
-}
 
 // the result of taking every item of `r` (when they all fit) or none
 KnapsackResult trivial_result(const Reduced& r, bool take_all);

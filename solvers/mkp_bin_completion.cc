@@ -4,7 +4,9 @@
 // Undominated: if one item a of the subset can be replaced by an item e outside it that is at
 // least as heavy (and still fits), at least as profitable and allowed in no later knapsack a
 // is not (or two items by one such item), exchanging them maps every completion onto one at
-// least as good with the other subset, so the dominated subset is not generated. Subsets whose
+// least as good with the other subset, so the dominated subset is not generated; between two
+// identical items only the subset holding the larger index is dropped, so that of two equal
+// subsets one survives. Subsets whose
 // lagrangian reduced profit cannot lift the node's bound above the incumbent are not generated
 // either; the last knapsack is a single 0-1 knapsack, and a state (items used, knapsacks done)
 // already searched with at least the same profit is not searched again (which also removes the
@@ -16,7 +18,7 @@
 
 namespace dta::solvers::mkp_internal {
 
-void Search::run_bin_completion(std::int64_t root_bound) {
+void Search::run_bin_completion() {
   const int n = core_.n;
   const int m = core_.m;
   bin_completion_.allowed_mask.assign(sz(n), 0);
@@ -34,7 +36,7 @@ void Search::run_bin_completion(std::int64_t root_bound) {
   bin_completion_.multipliers_at_depth.assign(sz(m) + 1, {});
   bin_completion_.bound_at_depth.assign(sz(m) + 1, 0);
   lagrangian_.parent_multipliers = nullptr;
-  const std::int64_t b = std::min(root_bound, evaluate(0));
+  const std::int64_t b = evaluate(0);
   bin_completion_.multipliers_at_depth[0] = lagrangian_.multipliers;
   bin_completion_.bound_at_depth[0] = b;
   if (b > incumbent.value) complete_bins(0, b);

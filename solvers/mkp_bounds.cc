@@ -136,19 +136,7 @@ std::int64_t deficit_count_bound(const std::vector<std::int64_t>& w,
 
 }  // namespace
 
-// the fill-count bound: with t_i = w_i - p_i, the profit of a set S is w(S) - t(S). For a
-// solution with K items in all, k_j of them in knapsack j: the fill of j is at most G_j(k_j),
-// the largest sum of exactly k_j weights of the items that may enter j not above c_j; the total
-// fill is at most min(sum_j G_j(k_j), the K largest weights, cap_sum), and t(S) is at least
-// the K smallest t_i. Maximised over (k_1, .., k_m) this bounds the profit of the items; for
-// inverse strongly correlated items (t_i = 10) it weighs the fill each knapsack can reach
-// against the items it needs to reach it, which the surrogate pools.
-// G_j is exact (a bitset per count) where that costs at most `exact_budget` word operations,
-// else relaxed to min(red_j, the k heaviest candidates' weights), concave in k, so that all
-// relaxed knapsacks merge by their sorted increments. Only the counts K whose pooled bound
-// min(K largest weights, cap_sum) - (K smallest t_i) exceeds `target` are examined (the others
-// cannot exceed it). cand[j]: the items that may enter knapsack j (weights <= cap[j]);
-// `items`: all of them; red[j] <= cap[j] a bound on the fill of j.
+// the fill-count bound and why it is valid: see mkp_bounds.h
 std::int64_t fill_count_bound(const std::vector<std::int64_t>& w,
                               const std::vector<std::int64_t>& p, const std::vector<int>& items,
                               const std::vector<std::vector<int>>& cand,
@@ -251,8 +239,8 @@ std::int64_t fill_count_bound(const std::vector<std::int64_t>& w,
   // nested: for the t smallest knapsacks B (by capacity) and the rest A, a solution with k_B
   // items in B fills B at most D_B(k_B) (their G_j convolved) and A at most min(the K - k_B
   // largest weights, the sum of A's red_j), which sees small knapsacks that only light items
-  // fill without slack (iscor dissimilar n = 1000: a knapsack of 64 and one of 1,113 against
-  // nine of up to 111,925). Examined for the counts klo..khi the pooled bound leaves open.
+  // fill without slack (such as a knapsack of 64 and one of 1,113 beside nine of up to
+  // 111,925). Examined for the counts klo..khi the pooled bound leaves open.
   sc.nested_bound.assign(khi + 1, kInf);
   sc.by_capacity.clear();
   for (std::size_t j = 0; j < m; ++j) {

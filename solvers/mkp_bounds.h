@@ -22,7 +22,7 @@
 
 namespace dta::solvers::mkp_internal {
 
-// the scratch of fill_count_bound, kept by the caller across calls (no allocation per node)
+// the deficit refinement's part of CountBoundScratch
 struct DeficitScratch {
   std::vector<std::int64_t> values;         // per count a knapsack's best, or sorted values
   std::vector<std::int64_t> increments;     // of the relaxed knapsacks
@@ -31,6 +31,7 @@ struct DeficitScratch {
   std::vector<std::int64_t> convolution;    // scratch of add_knapsack_counts
   std::int64_t cells_left = 0;              // DP cells left to this call of fill_count_bound
 };
+// the scratch of fill_count_bound, kept by the caller across calls (no allocation per node)
 struct CountBoundScratch {
   std::vector<std::uint64_t> bits;           // per count a bitset of the reachable weight sums
   std::vector<std::int64_t> fill_at_count;   // G_j(0..) of one knapsack
@@ -48,14 +49,9 @@ struct CountBoundScratch {
   DeficitScratch deficit;
 };
 
-// the fill-count bound: with t_i = w_i - p_i, the profit of a set S is w(S) - t(S). For a
-// solution with K items in all, k_j of them in knapsack j: the fill of j is at most G_j(k_j),
-// the largest sum of exactly k_j weights of the items that may enter j not above c_j; the total
-// fill is at most min(sum_j G_j(k_j), the K largest weights, cap_sum), and t(S) is at least
-// the K smallest t_i. Maximised over (k_1, .., k_m) this bounds the profit of the items; for
-// inverse strongly correlated items (t_i = 10) it weighs the fill each knapsack can reach
-// against the items it needs to reach it, which the surrogate pools.
-// G_j is exact (a bitset per count) where that costs at most `exact_budget` word operations,
+// the fill-count bound of the file comment; for inverse strongly correlated items (t_i = 10)
+// it weighs the fill each knapsack can reach against the items it needs to reach it, which the
+// surrogate pools. G_j is exact (a bitset per count) where that costs at most `exact_budget` word operations,
 // else relaxed to min(red_j, the k heaviest candidates' weights), concave in k, so that all
 // relaxed knapsacks merge by their sorted increments. Only the counts K whose pooled bound
 // min(K largest weights, cap_sum) - (K smallest t_i) exceeds `target` are examined (the others

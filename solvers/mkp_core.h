@@ -18,18 +18,15 @@
 #include <vector>
 
 #include "solvers/problems.h"
+#include "solvers/solver_util.h"
 
 namespace dta::solvers::mkp_internal {
 
-__extension__ typedef __int128 i128;
-using Clock = std::chrono::steady_clock;
+using internal::Clock;
+using internal::i128;
+using internal::seconds_since;
+using internal::sz;
 constexpr std::int64_t kInf = std::numeric_limits<std::int64_t>::max();
-
-inline double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-inline std::size_t sz(int i) { return static_cast<std::size_t>(i); }
 
 // p_a / w_a > p_b / w_b without division (weights > 0)
 inline bool more_efficient(std::int64_t pa, std::int64_t wa, std::int64_t pb, std::int64_t wb) {

@@ -14,14 +14,14 @@
 #include "model/error.h"
 #include "solvers/knapsack.h"
 #include "solvers/mkp.h"
+#include "solvers/solver_util.h"
 
 namespace dta::solvers {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-__extension__ typedef __int128 i128;
-
-std::size_t sz(int i) { return static_cast<std::size_t>(i); }
+using internal::Clock;
+using internal::i128;
+using internal::sz;
 
 // the largest power of two (at most 2^20) with scale * sum of profits below 2^60, so that
 // the scaled reduced profits and their sums stay far from overflow

@@ -6,15 +6,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <string>
 #include <vector>
 
-#include "model/error.h"
 #include "model/random.h"
-#include "solvers/instance_generator.h"
 #include "solvers/mkp.h"
 #include "solvers/mkp_dw_test_support.h"
 #include "tests/sample_scale.h"

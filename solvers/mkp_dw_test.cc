@@ -28,7 +28,6 @@ namespace {
 using dw_testing::lagrangian_by_enumeration;
 using dw_testing::random_instance;
 using dw_testing::sz;
-using dw_testing::uniform;
 
 // the best packing of the columns of dw (at most one per knapsack, into any knapsack that holds
 // it and allows its items, no item twice), by a DP over the sets of items used, knapsack after

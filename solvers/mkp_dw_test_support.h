@@ -15,7 +15,6 @@ namespace dta::solvers::dw_testing {
 
 inline std::size_t sz(int i) { return static_cast<std::size_t>(i); }
 
-
 inline std::int64_t uniform(Rng& rng, std::int64_t n) {
   return static_cast<std::int64_t>(rng.uniform_int(static_cast<std::uint64_t>(n)));
 }

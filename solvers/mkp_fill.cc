@@ -166,7 +166,7 @@ bool SmallKnapsack::solve(const std::vector<std::int64_t>& p, const std::vector<
   // equal efficiency, as the lagrangian's reduced profits often are, make the Dantzig bound
   // weak and the search long): after dp_cost / dfs_share nodes (the knapsack search's
   // lagrangian passes 256, where the search mostly fails on inverse strongly correlated
-  // items; bin completion passes 16, its few-item knapsacks are solved sooner by the search)
+  // items; the other searches pass 16, their few-item knapsacks are solved sooner by the search)
   const std::int64_t dp_cost = static_cast<std::int64_t>(q) * (cap + 1);
   const bool dp_ok = q <= 64 && dp_cost <= kDpBudget;
   budget_ = dp_ok ? std::min(budget, std::max<std::int64_t>(256, dp_cost / dfs_share)) : budget;
@@ -207,7 +207,7 @@ bool SmallKnapsack::dfs(int t, std::int64_t cw, std::int64_t cp) {
   const int q = static_cast<int>(profit_.size());
   if (t == q) return true;
   // Dantzig bound of the rest: items t.. are all undecided, so the break item is found on
-  // the prefix sums (the last position b with wpre[b] - wpre[t] <= residual)
+  // the prefix sums (the last position b with weight_prefix_[b] - weight_prefix_[t] <= residual)
   const std::int64_t rw = capacity_ - cw;
   const auto first = weight_prefix_.begin() + t;
   const auto it = std::upper_bound(first, weight_prefix_.end(), *first + rw);

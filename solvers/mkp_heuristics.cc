@@ -37,6 +37,9 @@ std::int64_t greedy_fill(const Core& core, std::vector<int>& bin, std::vector<st
   return gained;
 }
 
+namespace {
+
+// local improvement of a full solution: insert, move-and-insert, swap; strictly improving
 void local_improve(const Core& core, std::vector<int>& bin, std::vector<std::int64_t>& res) {
   if (static_cast<std::int64_t>(core.n) * core.n * core.m > 40'000'000LL) return;
   bool changed = true;
@@ -110,6 +113,8 @@ void local_improve(const Core& core, std::vector<int>& bin, std::vector<std::int
     }
   }
 }
+
+}  // namespace
 
 std::vector<int> heuristic_core(const Core& core) {
   std::vector<int> bin(sz(core.n), -1);

@@ -20,13 +20,10 @@
 
 namespace dta::solvers::mkp_internal {
 
-// greedy by efficiency into the best-fitting knapsack, then local improvement; works on
-// `bin` (per core item, -1 = out) and the residuals `res` in place
+// greedy, in the order of `items`, into the best-fitting allowed knapsack; works on `bin` (per
+// core item, -1 = out) and the residuals `res` in place; returns the profit gained
 std::int64_t greedy_fill(const Core& core, std::vector<int>& bin, std::vector<std::int64_t>& res,
                          const std::vector<int>& items);
-
-// local improvement of a full solution: insert, move-and-insert, swap; strictly improving
-void local_improve(const Core& core, std::vector<int>& bin, std::vector<std::int64_t>& res);
 
 // the heuristic solution on the core: per core item its knapsack or -1
 std::vector<int> heuristic_core(const Core& core);

@@ -14,7 +14,6 @@
 //   exchanged with them, which maps every solution of the subtree onto one at least as good in
 //   the branch that put the item in, searched before.
 #include <algorithm>
-#include <numeric>
 
 #include "solvers/mkp_search.h"
 

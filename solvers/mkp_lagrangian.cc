@@ -65,10 +65,7 @@ std::int64_t Search::lagrangian(int iterations, std::int64_t target, std::int64_
           const std::int64_t z = lagrangian_.parent_cache->value[sz(j)] - drop_rp;
           ub += z;
           lagrangian_.knapsack_value_now[sz(j)] = z;
-          for (int i : lagrangian_.selection[sz(j)]) {
-            ++lagrangian_.times_chosen[sz(i)];
-            lagrangian_.chosen_by[sz(i)] = j;
-          }
+          for (int i : lagrangian_.selection[sz(j)]) ++lagrangian_.times_chosen[sz(i)];
           continue;
         }
       }
@@ -103,10 +100,7 @@ std::int64_t Search::lagrangian(int iterations, std::int64_t target, std::int64_
       }
       ub += z;
       lagrangian_.knapsack_value_now[sz(j)] = z;
-      for (int i : lagrangian_.selection[sz(j)]) {
-        ++lagrangian_.times_chosen[sz(i)];
-        lagrangian_.chosen_by[sz(i)] = j;
-      }
+      for (int i : lagrangian_.selection[sz(j)]) ++lagrangian_.times_chosen[sz(i)];
     }
     reuse = false;
     if (iterations == 1) {

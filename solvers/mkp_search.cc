@@ -314,7 +314,6 @@ void Search::run() {
   path_.bin_of_item.assign(sz(n), -1);
   path_.value = 0;
   lagrangian_.times_chosen.assign(sz(n), 0);
-  lagrangian_.chosen_by.assign(sz(n), -1);
   path_.decided.assign(sz(n), 0);
   path_.first_position.assign(sz(n), 0);
   knapsacks_.by_capacity.resize(sz(m));
@@ -336,7 +335,7 @@ void Search::run() {
   incumbent.value = core_value(core_, incumbent.bin_of_item);
 
   std::vector<int> tried;
-  // open the node whose undecided items are k..; returns false if it was pruned
+  // open the node whose undecided items are k..; returns without pushing a frame if pruned
   auto open = [&](int k, std::int64_t parent_bound) {
     lagrangian_.parent_multipliers =
         item_stack_.empty() ? nullptr : &item_stack_.back().multipliers;
@@ -389,7 +388,7 @@ void Search::run() {
 
   nodes = 1;
   if (use_bin_completion(core_, options_)) {
-    run_bin_completion(kInf);
+    run_bin_completion();
     return;
   }
   if (options_.search != MkpSearch::Items) {

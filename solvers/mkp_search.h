@@ -9,7 +9,7 @@
 // - run (mkp_search.cc): chooses the mode, and branches on items itself;
 // - run_knapsacks (mkp_knapsack_search.cc): knapsack by knapsack;
 // - run_bin_completion (mkp_bin_completion.cc): one knapsack's undominated filling at a time;
-// - lagrangian, dantzig_wolfe (mkp_lagrangian.cc): the relaxation of "each item at most
+// - lagrangian, dantzig_wolfe_bound (mkp_lagrangian.cc): the relaxation of "each item at most
 //   once";
 // - split, refill_knapsacks, pair_refill, sequential_fill (mkp_heuristics.cc): incumbents.
 #pragma once
@@ -106,7 +106,6 @@ struct LagrangianState {
   std::vector<std::int64_t> multipliers;         // of the node being evaluated (scaled)
   std::vector<std::int64_t> best_multipliers;    // scratch
   std::vector<int> times_chosen;                 // per core item: knapsacks choosing it
-  std::vector<int> chosen_by;                    // per core item: a knapsack choosing it
   std::vector<std::vector<int>> selection;       // per knapsack: the items its knapsack solve took
   bool valid = false;                            // the last evaluate ran the lagrangian
   std::int64_t bound_scaled = 0;                 // its best bound (scaled, relative to the path)
@@ -271,7 +270,7 @@ class Search {
   // mkp_bin_completion.cc
   // bin completion: fill the knapsacks of bin_completion_.order one at a time with maximal,
   // undominated subsets of the items left (for at most 64 items and 64 knapsacks)
-  void run_bin_completion(std::int64_t root_bound);
+  void run_bin_completion();
   void complete_bins(std::size_t depth, std::int64_t bound);
   void enumerate_subsets(int j, std::uint64_t later);
   void subsets_dfs(std::size_t t, std::uint64_t mask, std::int64_t w, std::int64_t p,
