@@ -2,10 +2,9 @@
 // names looked up in it.
 #include "sim/allocator_registry.h"
 
-#include <algorithm>
-#include <cctype>
 
 #include "model/error.h"
+#include "model/names.h"
 
 namespace dta {
 
@@ -18,51 +17,18 @@ std::string trim(std::string_view s) {
   return std::string(s.substr(b, e - b));
 }
 
-const AllocatorInfo* find_name(std::string_view name) {
-  for (const AllocatorInfo& a : allocators()) {
-    if (a.name == name) return &a;
-    for (std::string_view alias : a.aliases) {
-      if (alias == name) return &a;
+// the registry as a name table: each allocator's name, then its aliases, in list order
+const std::vector<NamedValue<AllocatorKind>>& allocator_names() {
+  static const std::vector<NamedValue<AllocatorKind>> table = [] {
+    std::vector<NamedValue<AllocatorKind>> t;
+    for (const AllocatorInfo& a : allocators()) {
+      NamedValue<AllocatorKind> entry{a.kind, {a.name}, a.description};
+      entry.names.insert(entry.names.end(), a.aliases.begin(), a.aliases.end());
+      t.push_back(std::move(entry));
     }
-  }
-  return nullptr;
-}
-
-// edits (insert, delete, replace one character, ignoring case) from a to b
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t above = row[j];
-      const bool same =
-          std::tolower(static_cast<unsigned char>(a[i - 1])) == std::tolower(static_cast<unsigned char>(b[j - 1]));
-      row[j] = std::min({above + 1, row[j - 1] + 1, diagonal + (same ? 0 : 1)});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
-}
-
-// the known name nearest to `name` if it looks like a typo of it: at most 2 edits, and at most
-// one per three characters (so "ab" does not suggest "rs"); the first in list order on a tie
-std::string_view near_miss(std::string_view name) {
-  std::string_view best;
-  std::size_t best_distance = 3;
-  auto consider = [&](std::string_view known) {
-    const std::size_t d = edit_distance(name, known);
-    if (d < best_distance && 3 * d <= std::max(name.size(), known.size())) {
-      best = known;
-      best_distance = d;
-    }
-  };
-  for (const AllocatorInfo& a : allocators()) {
-    consider(a.name);
-    for (std::string_view alias : a.aliases) consider(alias);
-  }
-  return best;
+    return t;
+  }();
+  return table;
 }
 
 }  // namespace
@@ -85,23 +51,9 @@ const AllocatorInfo& allocator_info(AllocatorKind kind) {
 }
 
 const AllocatorInfo& find_allocator(std::string_view name) {
-  if (const AllocatorInfo* hit = find_name(name)) return *hit;
-  // a Java class name with its package ("some.package.CNPMobileRobot"), as the study's files
-  // may name them
-  const std::size_t dot = name.rfind('.');
-  if (dot != std::string_view::npos && dot + 1 < name.size()) {
-    if (const AllocatorInfo* hit = find_name(name.substr(dot + 1))) return *hit;
-  }
-  std::string valid;
-  for (const AllocatorInfo& a : allocators()) {
-    valid += (valid.empty() ? "" : ", ") + std::string(a.name);
-    for (std::string_view alias : a.aliases) valid += ", " + std::string(alias);
-  }
-  std::string message = "unknown allocator '" + std::string(name) + "' (valid: " + valid + ")";
-  if (const std::string_view guess = near_miss(name); !guess.empty()) {
-    message += "; did you mean '" + std::string(guess) + "'?";
-  }
-  throw Error(message);
+  // a Java class name with its package too, as the study's files may name them; a near miss gets
+  // "did you mean"
+  return allocator_info(lookup_class_name(allocator_names(), name, "allocator", LookupHints{.also = {}, .suggest = true}));
 }
 
 std::string option_error(std::string_view field, const OptionValue& value, std::string_view what) {

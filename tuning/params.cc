@@ -70,7 +70,7 @@ const std::vector<NamedValue<TunedParam>>& tuned_params() {
 
 TunedParam parse_tuned_param(std::string_view name) {
   try {
-    return lookup_name(tuned_params(), name, "parameter", "or 'weights'");
+    return lookup_name(tuned_params(), name, "parameter", LookupHints{.also = "or 'weights'"});
   } catch (const Error& e) {
     throw Error(std::string("tuning: ") + e.what());
   }
