@@ -157,9 +157,7 @@ void add_oracle_commands(CLI::App& root, const GlobalOptions& global) {
     add_model_flags(on, o->model);
     on->callback([o, &global] {
       const CapabilityData data = load_data(global);
-      GapFlags args = *o;
-      args.allocators = "uf,rs,cnp,ks-firstfit,ks-exact";
-      run_online_study(gap_spec_of(args), data, std::cout, o->out);
+      run_online_study(gap_spec_of(*o), data, std::cout, o->out);
     });
   }
 }

@@ -22,9 +22,4 @@ if(DTA_BUILD_TESTS)
   dta_add_test(benchmarks_test SOURCES suites_test.cc LIBS dta_benchmarks)
   dta_add_test(harness_test SOURCES harness_test.cc LIBS dta_benchmarks nlohmann_json::nlohmann_json
     LABELS threaded)  # the harness on 2 threads
-  # the bound chain against the simulator on thousands of generated scenarios (tests/oracle/),
-  # each run's value counted as the gap study counts it
-  dta_add_test(oracle_gap_property_test
-    SOURCES ${PROJECT_SOURCE_DIR}/tests/oracle/gap_property_test.cc
-    LIBS dta_benchmarks)
 endif()

@@ -60,14 +60,6 @@ std::vector<GapJob> gap_jobs(const GapStudySpec& spec) {
 
 }  // namespace
 
-std::int64_t completed_profit(const RunResult& r, ProfitKind profit) {
-  std::int64_t v = 0;
-  for (const TaskRecord& t : r.tasks) {
-    if (t.completion_cycle) v += task_profit(profit, t.priority);
-  }
-  return v;
-}
-
 AllocatorColumn parse_column(const std::string& name) {
   if (name.rfind("ks-", 0) == 0) return {AllocatorKind::Knapsack, parse_oracle(name.substr(3))};
   const AllocatorKind k = parse_allocator(name);
@@ -136,15 +128,13 @@ GapStudySpec gap_spec_of(const GapFlags& a) {
   spec.files = a.scenarios;
   spec.threads = a.threads;
   if (!a.family.empty()) {
+    if (!a.scenarios.empty()) throw Error("gap: give scenario files or --family, not both");
     GeneratorOptions g;
-    // with files too, an empty generator: run_gap_study refuses the pair
-    if (a.scenarios.empty()) {
-      g.family = parse_capability_mode(a.family, a.central);
-      g.task_counts = parse_count_list(a.tasks, "--tasks");
-      g.robot_counts = parse_count_list(a.robots, "--robots");
-      g.count = a.count;
-      g.seed = a.seed;
-    }
+    g.family = parse_capability_mode(a.family, a.central);
+    g.task_counts = parse_count_list(a.tasks, "--tasks");
+    g.robot_counts = parse_count_list(a.robots, "--robots");
+    g.count = a.count;
+    g.seed = a.seed;
     spec.generate = g;
   }
   return spec;
@@ -223,6 +213,7 @@ void run_online_study(const GapStudySpec& spec, const CapabilityData& data, std:
   GapStudy all;
   for (bool central : {false, true}) {
     GapStudySpec s = spec;
+    s.allocators = {"uf", "rs", "cnp", "ks-firstfit", "ks-exact"};
     if (s.generate) s.generate->family.central = central;
     GapStudy part = run_gap_study(s, data);
     check_gap_chain(part);

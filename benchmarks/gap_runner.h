@@ -82,10 +82,6 @@ struct AllocatorColumn {
 // "ks-exact" -> KS planned by the exact oracle; "ks" -> KS with firstfit; else dta run's names
 AllocatorColumn parse_column(const std::string& name);
 
-// The profit (oracle/models.h units) of the tasks a run completed: what a gap study's column
-// achieved on a scenario.
-std::int64_t completed_profit(const RunResult& run, ProfitKind profit);
-
 // Bounds and runs every scenario with every column, rows in scenario order whatever the
 // thread count; the runs of a scenario share the seed derive_seed(scenario seed,
 // {seed_streams::kGap}). Throws dta::Error on a bad spec or scenario.
@@ -103,8 +99,9 @@ void check_gap_chain(const GapStudy& study);
 void write_gap_outputs(const GapStudy& study, const std::string& out);
 
 // `dta hardness online`: the gap study of `spec` (its generated sets) with the robots placed
-// at random and at the centre, grouped by start and tasks per robot; prints the table to
-// `table` and writes online.csv (every row) into `out` unless it is empty.
+// at random and at the centre, grouped by start and tasks per robot, of the study's four
+// allocators and KS planned by firstfit and by the exact oracle (spec.allocators is replaced);
+// prints the table to `table` and writes online.csv (every row) into `out` unless it is empty.
 void run_online_study(const GapStudySpec& spec, const CapabilityData& data, std::ostream& table,
                       const std::string& out);
 

@@ -21,12 +21,6 @@ namespace dta {
 
 namespace {
 
-solvers::InstanceClass parse_class(const std::string& name) {
-  const auto c = solvers::parse_instance_class(name);
-  if (!c) throw Error("unknown instance class '" + name + "' (expected " + solvers::instance_class_names() + ")");
-  return *c;
-}
-
 // the seed of instance k of the cell (class, n, m)
 std::uint64_t instance_seed(std::uint64_t seed, solvers::InstanceClass c, int n, int m, int k) {
   return derive_seed(seed, {static_cast<std::uint64_t>(c), static_cast<std::uint64_t>(n), static_cast<std::uint64_t>(m),
@@ -72,7 +66,7 @@ GrowthSolve growth_solve(GrowthSolver solver, const solvers::MkpInstance& mkp, c
   o.node_limit = a.node_limit;
   o.time_limit_seconds = a.time_limit;
   o.use_mkp = false;
-  const solvers::GapResult r = solvers::solve_gap(assignment_from_mkp(mkp), o);
+  const solvers::GapResult r = solvers::solve_gap(solvers::mkp_to_gap(mkp), o);
   return {r.status, r.value, r.upper_bound, r.nodes, r.seconds};
 }
 
@@ -105,7 +99,7 @@ void run_reduction_study(const ReductionStudySpec& a, const CapabilityData& data
   table << "| class | n | m | instances | equal | mean MKP optimum |\n|---|---:|---:|---:|---:|---:|\n";
   int mismatches = 0;
   for (const std::string& cn : a.classes) {
-    const solvers::InstanceClass c = parse_class(cn);
+    const solvers::InstanceClass c = solvers::instance_class_of_flag(cn, "--class");
     for (int n : a.n) {
       for (int m : a.m) {
         int equal = 0;
@@ -162,7 +156,7 @@ void run_growth_study(const GrowthStudySpec& a, std::ostream& table) {
   for (GrowthSolver solver : solver_list) {
     const char* sname = solver == GrowthSolver::Mkp ? "mkp" : "gap";
     for (const std::string& cn : a.classes) {
-      const solvers::InstanceClass c = parse_class(cn);
+      const solvers::InstanceClass c = solvers::instance_class_of_flag(cn, "--class");
       for (int n : a.n) {
         for (int m : a.m) {
           std::vector<double> secs;

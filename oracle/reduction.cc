@@ -65,17 +65,4 @@ ReducedScenario scenario_from_mkp(const solvers::MkpInstance& mkp) {
   return out;
 }
 
-solvers::GapInstance assignment_from_mkp(const solvers::MkpInstance& mkp) {
-  solvers::GapInstance g;
-  g.profits = mkp.profits;
-  g.capacities = mkp.capacities;
-  for (int i = 0; i < mkp.items(); ++i) {
-    for (int j = 0; j < mkp.knapsacks(); ++j) {
-      g.weights.push_back(mkp.weights[static_cast<std::size_t>(i)]);
-      if (!mkp.allowed.empty()) g.allowed.push_back(mkp.may_assign(i, j));
-    }
-  }
-  return g;
-}
-
 }  // namespace dta

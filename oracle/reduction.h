@@ -30,9 +30,4 @@ struct ReducedScenario {
 
 ReducedScenario scenario_from_mkp(const solvers::MkpInstance& instance);
 
-// The MKP as a generalised assignment: item i weighs w_i in every knapsack it may use (the
-// instance's restrictions kept), so solve_gap's own search can be measured on the instances
-// solve_mkp takes (`dta hardness growth --solver gap`).
-solvers::GapInstance assignment_from_mkp(const solvers::MkpInstance& instance);
-
 }  // namespace dta

@@ -37,4 +37,9 @@ if(DTA_BUILD_TESTS)
       allocator_registry_test.cc
     LIBS dta_sim
     LABELS threaded)  # properties_test: the golden hash on 1 and 2 threads
+  # the bound chain against the simulator on thousands of generated scenarios (tests/oracle/),
+  # each run's value counted by completed_profit as the gap study counts it
+  dta_add_test(oracle_gap_property_test
+    SOURCES ${PROJECT_SOURCE_DIR}/tests/oracle/gap_property_test.cc
+    LIBS dta_sim)
 endif()

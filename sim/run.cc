@@ -93,4 +93,12 @@ RunResult run_with_plan(const Scenario& scenario, const CapabilityData& data, co
   return sim.run();
 }
 
+std::int64_t completed_profit(const RunResult& run, ProfitKind profit) {
+  std::int64_t v = 0;
+  for (const TaskRecord& t : run.tasks) {
+    if (t.completion_cycle) v += task_profit(profit, t.priority);
+  }
+  return v;
+}
+
 }  // namespace dta

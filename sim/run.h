@@ -165,4 +165,8 @@ RunResult run(const Scenario& scenario, const CapabilityData& data, AllocatorKin
 RunResult run_with_plan(const Scenario& scenario, const CapabilityData& data, const Plan& plan,
                         const SimOptions& options, std::uint64_t seed, TraceSink* trace = nullptr);
 
+// The profit (oracle/models.h units: tasks, or 60/p each) of the tasks a run completed: what a
+// gap study counts for an allocator on a scenario, against the bounds in the same units.
+std::int64_t completed_profit(const RunResult& run, ProfitKind profit);
+
 }  // namespace dta

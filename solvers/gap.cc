@@ -510,6 +510,19 @@ bool gap_weights_uniform(const GapInstance& g) {
   return true;
 }
 
+GapInstance mkp_to_gap(const MkpInstance& mkp) {
+  GapInstance g;
+  g.profits = mkp.profits;
+  g.capacities = mkp.capacities;
+  for (int i = 0; i < mkp.items(); ++i) {
+    for (int j = 0; j < mkp.knapsacks(); ++j) {
+      g.weights.push_back(mkp.weights[static_cast<std::size_t>(i)]);
+      if (!mkp.allowed.empty()) g.allowed.push_back(mkp.may_assign(i, j));
+    }
+  }
+  return g;
+}
+
 MkpInstance gap_to_mkp(const GapInstance& g) {
   if (!gap_weights_uniform(g)) throw Error("gap instance: weights depend on the knapsack, not an MKP");
   MkpInstance mkp;

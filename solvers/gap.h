@@ -106,6 +106,10 @@ bool gap_weights_uniform(const GapInstance& instance);
 // The MKP of an instance with uniform weights (each item's weight in an allowed knapsack; 0 if
 // it is allowed nowhere). Throws dta::Error if the weights are not uniform.
 MkpInstance gap_to_mkp(const GapInstance& instance);
+// The inverse: the MKP as a generalised assignment, item i weighing w_i in every knapsack it
+// may use (the restrictions kept), so solve_gap's own search can be measured on the instances
+// solve_mkp takes (`dta hardness growth --solver gap`).
+GapInstance mkp_to_gap(const MkpInstance& instance);
 
 // Exact (see the header comment); stops early on the limits of `options` (options.mkp's for
 // instances handed to solve_mkp), then status is Feasible and upper_bound the bound of the

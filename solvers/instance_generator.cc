@@ -155,6 +155,24 @@ std::string capacity_kind_names() {
   return out;
 }
 
+namespace {
+
+// the size rules the generator shares with the readers; the library's and the command line's
+// messages name them differently (fields, flags), the rules are these
+// 6 W (W the total weight, at most n (R + 10)) stays within 64-bit integers
+bool total_weight_fits(const GeneratorOptions& o) { return static_cast<double>(o.n) * static_cast<double>(o.range + 10) <= 1e17; }
+// restrictions list at most kMaxFileAllowEntries (item, knapsack) pairs
+bool restrictions_fit(const GeneratorOptions& o) {
+  return o.allow_probability >= 1.0 || static_cast<double>(o.n) * static_cast<double>(o.m) <= static_cast<double>(kMaxFileAllowEntries);
+}
+// an assignment matrix of n rows and m columns fits the reader
+bool matrix_fits(const GeneratorOptions& o) {
+  return o.n <= kMaxFileSide && o.m <= kMaxFileSide &&
+         static_cast<double>(o.n) * static_cast<double>(o.m) <= static_cast<double>(kMaxFileCells);
+}
+
+}  // namespace
+
 void GeneratorOptions::validate() const {
   // the readers' limits, so that every generated instance can be read back
   if (n < 1 || n > kMaxFileItems) {
@@ -166,8 +184,7 @@ void GeneratorOptions::validate() const {
   if (range < 10 || range > 1'000'000'000'000) {
     throw Error("GeneratorOptions.range: must be in [10, 10^12], got " + std::to_string(range));
   }
-  // keeps 6 W (W the total weight, at most n (R + 10)) within 64-bit integers
-  if (static_cast<double>(n) * static_cast<double>(range + 10) > 1e17) {
+  if (!total_weight_fits(*this)) {
     throw Error("GeneratorOptions: n * (range + 10) must be at most 10^17, got n = " + std::to_string(n) +
                 ", range = " + std::to_string(range));
   }
@@ -178,8 +195,7 @@ void GeneratorOptions::validate() const {
 
 MkpInstance generate_mkp(const GeneratorOptions& options) {
   options.validate();
-  if (options.allow_probability < 1.0 &&
-      static_cast<double>(options.n) * static_cast<double>(options.m) > static_cast<double>(kMaxFileAllowEntries)) {
+  if (!restrictions_fit(options)) {
     throw Error("GeneratorOptions: restrictions on n * m = " + std::to_string(static_cast<double>(options.n) * options.m) +
                 " pairs exceed the " + std::to_string(kMaxFileAllowEntries) + " entries a file may list");
   }
@@ -225,8 +241,7 @@ KnapsackInstance generate_knapsack(const GeneratorOptions& options) {
 
 AssignmentInstance generate_assignment(const GeneratorOptions& options) {
   options.validate();
-  if (options.n > kMaxFileSide || options.m > kMaxFileSide ||
-      static_cast<double>(options.n) * static_cast<double>(options.m) > static_cast<double>(kMaxFileCells)) {
+  if (!matrix_fits(options)) {
     throw Error("GeneratorOptions: an assignment matrix has at most " + std::to_string(kMaxFileSide) + " rows and columns and " +
                 std::to_string(kMaxFileCells) + " cells, got " + std::to_string(options.n) + " x " + std::to_string(options.m));
   }
@@ -242,16 +257,21 @@ AssignmentInstance generate_assignment(const GeneratorOptions& options) {
   return out;
 }
 
+InstanceClass instance_class_of_flag(std::string_view name, std::string_view flag) {
+  const auto c = parse_instance_class(name);
+  if (!c) throw Error(std::string(flag) + ": expected " + instance_class_names() + ", got '" + std::string(name) + "'");
+  return *c;
+}
+
 std::string generate_instance_text(const InstanceFileSpec& f) {
   GeneratorOptions g = f.options;
-  const auto c = parse_instance_class(f.instance_class);
-  if (!c) throw Error("--class: expected " + instance_class_names() + ", got '" + f.instance_class + "'");
+  const InstanceClass c = instance_class_of_flag(f.instance_class, "--class");
   const auto k = parse_capacity_kind(f.capacities);
   if (!k) throw Error("--capacities: expected " + capacity_kind_names() + ", got '" + f.capacities + "'");
-  g.instance_class = *c;
+  g.instance_class = c;
   g.capacities = *k;
-  // the total weight, about n (R + 10), must stay far inside 64-bit integers
-  if (static_cast<double>(g.n) * static_cast<double>(g.range + 10) > 1e17) {
+  // the generator's own checks, reported by the flags' names
+  if (!total_weight_fits(g)) {
     throw Error("--n, --range: n * (R + 10) must be at most 10^17, got n = " + std::to_string(g.n) + ", R = " +
                 std::to_string(g.range));
   }
@@ -261,14 +281,14 @@ std::string generate_instance_text(const InstanceFileSpec& f) {
     if (g.allow_probability < 1.0) throw Error("--allow-probability: restrictions need --problem mkp");
     write_knapsack(text, generate_knapsack(g));
   } else if (f.problem == "mkp") {
-    if (g.allow_probability < 1.0 && pairs > kMaxFileAllowEntries) {
+    if (!restrictions_fit(g)) {
       throw Error("--n, --m: restrictions (--allow-probability below 1) on " + std::to_string(pairs) +
                   " pairs exceed the " + std::to_string(kMaxFileAllowEntries) + " entries a file may list");
     }
     write_mkp(text, generate_mkp(g));
   } else if (f.problem == "lap") {
     if (f.costs != "int" && f.costs != "real") throw Error("--costs: expected int or real, got '" + f.costs + "'");
-    if (pairs > kMaxFileCells || g.n > kMaxFileSide) {
+    if (!matrix_fits(g)) {
       throw Error("--n, --m: a lap instance has at most " + std::to_string(kMaxFileSide) + " rows and " +
                   std::to_string(kMaxFileCells) + " cells (rows x columns), got " + std::to_string(g.n) + " x " +
                   std::to_string(g.m));

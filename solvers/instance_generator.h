@@ -43,6 +43,8 @@ std::optional<InstanceClass> parse_instance_class(std::string_view name);
 std::optional<CapacityKind> parse_capacity_kind(std::string_view name);
 // "unc|wcor|scor|iscor|ss" and "sim|dis", for help texts and error messages
 std::string instance_class_names();
+// the class of a flag's value; throws dta::Error "FLAG: expected unc|wcor|..., got 'x'"
+InstanceClass instance_class_of_flag(std::string_view name, std::string_view flag);
 std::string capacity_kind_names();
 
 struct GeneratorOptions {

@@ -4,7 +4,6 @@
 //   star model. A failure here means a bound that does not bound the simulator: fix the model.
 #include <gtest/gtest.h>
 
-#include "benchmarks/gap_runner.h"
 #include "model/capability_data.h"
 #include "model/generator.h"
 #include "oracle/bounds.h"
