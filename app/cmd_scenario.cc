@@ -36,23 +36,28 @@ void add_area_flags(CLI::App* cmd, AreaFlags& flags) {
                 "scale the configuration's utility weights to sum to 1 instead of rejecting them");
 }
 
-// the area a file without `area<w,h>.` is checked against: --area, else the configuration's, else
-// 800x600
-Area default_area(const AreaFlags& flags) {
+// what scenario files are read and noted against, from one read of the configuration: the
+// area of a file without `area<w,h>.` (--area, else the configuration's, else 800x600) and the
+// horizon (`max_cycles` when positive, else the configuration's AppMaxCycles, else 10000)
+struct ScenarioSettings {
   Area area;
+  int max_cycles = StudyConfig{}.max_cycles;
+};
+
+ScenarioSettings scenario_settings(const AreaFlags& flags, int max_cycles) {
+  ScenarioSettings s;
   if (!flags.config.empty()) {
-    StudyConfig config =
-        read_config_file(flags.config, ConfigOptions{.normalize_weights = flags.normalize});
+    const StudyConfig config = read_config_file(flags.config, ConfigOptions{.normalize_weights = flags.normalize});
     if (!config.ignored_keys.empty()) {
-      std::string keys;
-      for (const std::string& k : config.ignored_keys) keys += (keys.empty() ? "" : ", ") + k;
-      std::cerr << "dta: note: " << flags.config
-                << ": ignored keys of the study's GUI and logging: " << keys << "\n";
+      std::cerr << "dta: note: " << flags.config << ": ignored keys of the study's GUI and logging: "
+                << join_names(config.ignored_keys) << "\n";
     }
-    area = config.area;
+    s.area = config.area;
+    s.max_cycles = config.max_cycles;
   }
-  if (!flags.area.empty()) area = parse_area(flags.area);
-  return area;
+  if (!flags.area.empty()) s.area = parse_area(flags.area);
+  if (max_cycles > 0) s.max_cycles = max_cycles;
+  return s;
 }
 
 }  // namespace
@@ -80,16 +85,11 @@ void add_scenario_commands(CLI::App& root, const GlobalOptions& global) {
                       "10000)")
         ->check(CLI::Range(1, 2147483647));
     check->callback([opts, &global] {
-      const Area area = default_area(opts->flags);
-      int horizon = opts->max_cycles;
-      if (horizon == 0) {
-        horizon = opts->flags.config.empty()
-                      ? StudyConfig{}.max_cycles
-                      : read_config_file(opts->flags.config, ConfigOptions{.normalize_weights = opts->flags.normalize}).max_cycles;
-      }
+      const ScenarioSettings settings = scenario_settings(opts->flags, opts->max_cycles);
       const CapabilityData data = load_data(global);
       const UtilityFunction uf(UtilityParams{}, data);
-      const std::size_t invalid = check_scenario_files(opts->files, area, horizon, uf, std::cout, std::cerr);
+      const std::size_t invalid =
+          check_scenario_files(opts->files, settings.area, settings.max_cycles, uf, std::cout, std::cerr);
       if (invalid > 0) {
         std::cout.flush();
         std::cerr << "dta: error: " << invalid << " of " << opts->files.size()
@@ -113,7 +113,7 @@ void add_scenario_commands(CLI::App& root, const GlobalOptions& global) {
     show->add_option("FILE", opts->file, "scenario file (- reads standard input)")->required();
     add_area_flags(show, opts->flags);
     show->callback([opts] {
-      const Area area = default_area(opts->flags);
+      const Area area = scenario_settings(opts->flags, 0).area;
       std::cout << write_scenario(read_scenario_file(opts->file, area), area);
     });
   }

@@ -21,6 +21,13 @@ inline std::vector<std::string> split_names(const std::string& text) {
   return out;
 }
 
+// {a, b, c} -> "a, b, c": names listed in a message
+inline std::string join_names(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
 // "1,2,5,10" -> {1, 2, 5, 10}: the task, robot, item or knapsack counts of a generated set,
 // each a positive integer up to 10^6; throws dta::Error naming `what` (the flag) and the item
 std::vector<int> parse_count_list(const std::string& text, const std::string& what);

@@ -4,6 +4,7 @@
 
 #include "model/config.h"
 #include "model/error.h"
+#include "model/lists.h"
 #include "sim/allocator.h"
 
 namespace dta {
@@ -32,9 +33,7 @@ SimSetup read_sim_setup(const SimSetupFlags& f, std::ostream& err) {
     const std::filesystem::path base = std::filesystem::path(f.config).parent_path();
     for (const std::string& file : cfg.scenario_files) s.scenarios_from_config.push_back((base / file).string());
     if (!cfg.ignored_keys.empty()) {
-      std::string keys;
-      for (const std::string& k : cfg.ignored_keys) keys += (keys.empty() ? "" : ", ") + k;
-      err << "dta: note: " << f.config << ": ignored keys with no meaning here: " << keys << "\n";
+      err << "dta: note: " << f.config << ": ignored keys with no meaning here: " << join_names(cfg.ignored_keys) << "\n";
     }
   }
   if (f.max_cycles) s.options.max_cycles = *f.max_cycles;
