@@ -12,7 +12,7 @@ add_executable(dta
   cmd_plot.cc
   cmd_replay.cc
 )
-target_link_libraries(dta PRIVATE dta_model CLI11::CLI11 nlohmann_json::nlohmann_json dta_build_flags)
+target_link_libraries(dta PRIVATE dta_model CLI11::CLI11 dta_build_flags)
 target_compile_definitions(dta PRIVATE DTA_VERSION="${PROJECT_VERSION}")
 target_link_libraries(dta PRIVATE dta_benchmarks)  # generate, bench, merge
 target_link_libraries(dta PRIVATE dta_solvers)  # solve, instance generate

@@ -1,6 +1,5 @@
 #include "app/cli_util.h"
 
-#include <filesystem>
 
 #include "model/error.h"
 
@@ -37,12 +36,6 @@ void add_value_checks(CLI::App& app) {
     if (option->get_type_name().rfind("UINT", 0) == 0) option->check(non_negative);
   }
   for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) add_value_checks(*sub);
-}
-
-void make_folder(const std::string& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw Error(dir + ": cannot create the folder: " + ec.message());
 }
 
 }  // namespace dta::app

@@ -17,9 +17,6 @@ std::string data_dir(const GlobalOptions& global);
 // the survey and suitability files of --data-dir, else the shipped data/ (or $DTA_DATA_DIR)
 CapabilityData load_data(const GlobalOptions& global);
 
-// the output folder, made if missing; a path that cannot be a folder is a dta::Error
-void make_folder(const std::string& dir);
-
 // Checks on every option of `app` and its subcommands that takes a value; main calls it once
 // after adding the subcommands:
 // - an empty value ("--comm-range ''") is rejected with "must not be empty" (CLI11 would leave

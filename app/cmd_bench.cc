@@ -4,7 +4,6 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
-#include <thread>
 
 #include "app/allocator_flags.h"
 #include "app/cli_util.h"
@@ -14,6 +13,7 @@
 #include "model/generator.h"
 #include "benchmarks/bench_results.h"
 #include "benchmarks/harness.h"
+#include "sim/parallel.h"
 
 namespace dta::app {
 
@@ -79,7 +79,7 @@ void run_bench_command(const BenchArgs& a, const GlobalOptions& global) {
                 suite.name.c_str(), r.jobs, r.ran, r.resumed,
                 r.dropped_lines ? (", " + std::to_string(r.dropped_lines) + " torn log lines redone").c_str() : "",
                 wall, wall > 0.0 ? static_cast<double>(r.ran) / wall : 0.0,
-                a.threads > 0 ? a.threads : static_cast<int>(std::thread::hardware_concurrency()), h.out_dir.c_str());
+                worker_count(a.threads), h.out_dir.c_str());
   std::cout << line;
   if (a.plots) {
     PlotOptions po;
@@ -92,7 +92,7 @@ void run_bench_command(const BenchArgs& a, const GlobalOptions& global) {
 
 void run_merge(const std::vector<std::string>& dirs, const std::string& out, bool quiet) {
   const BenchOutputs merged = merge_results(dirs);
-  make_folder(out);
+  make_output_folder(out);
   write_outputs(out, merged);
   if (!quiet) std::cout << merged.tables_md << "\n";
   const std::size_t rows = static_cast<std::size_t>(std::count(merged.runs_csv.begin(), merged.runs_csv.end(), '\n')) - 1;

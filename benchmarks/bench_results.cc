@@ -1,7 +1,6 @@
 #include "benchmarks/bench_results.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -10,6 +9,7 @@
 #include <sstream>
 
 #include "model/error.h"
+#include "model/format.h"
 #include "model/generator.h"
 #include "sim/stats.h"
 
@@ -18,12 +18,6 @@ namespace dta {
 using ojson = nlohmann::ordered_json;
 
 namespace {
-
-std::string num(double v) {
-  char buf[64];
-  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, end);
-}
 
 std::vector<std::string_view> split(std::string_view line, char sep) {
   std::vector<std::string_view> out;
@@ -131,8 +125,6 @@ Shard parse_shard(std::string_view text) {
 
 std::string to_string(const Shard& shard) { return std::to_string(shard.index) + "/" + std::to_string(shard.count); }
 
-// ---- hashing ----
-
 // ---- the description ----
 
 void BenchMeta::validate() const {
@@ -182,7 +174,7 @@ std::string format_row(const BenchMeta& meta, const RunRow& row) {
   s += meta.variants[row.variant];
   for (const auto& v : row.values) {
     s += ',';
-    if (v) s += num(*v);
+    if (v) s += shortest_number(*v);
   }
   return s;
 }

@@ -19,7 +19,6 @@
 #include <utility>
 #include <vector>
 
-#include "model/hash.h"  // fnv1a, hex64: fingerprints and row checksums
 
 namespace dta {
 

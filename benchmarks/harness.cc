@@ -17,6 +17,7 @@
 
 #include "model/error.h"
 #include "model/file_io.h"
+#include "model/hash.h"
 #include "model/random.h"
 #include "model/results_log.h"
 #include "model/seed_streams.h"
@@ -87,7 +88,7 @@ Scenario make_scenario(const BenchPlan& plan, const PlannedScenario& entry, cons
   return generate_scenario_from_seed(key, entry.seed, data);
 }
 
-std::uint64_t run_seed(const PlannedScenario& entry) { return derive_seed(entry.seed, {seed_streams::kRun}); }
+std::uint64_t run_seed(const PlannedScenario& entry) { return seed_streams::run_seed(entry.seed); }
 
 void HarnessOptions::validate() const {
   if (threads < 0) throw Error("--threads must be >= 0 (0: one per core), got " + std::to_string(threads));
@@ -106,9 +107,7 @@ HarnessReport run_bench(const BenchPlan& plan, const CapabilityData& data, const
   const BenchMeta& meta = plan.meta;
   const std::size_t nv = meta.variants.size();
   const std::size_t nm = meta.metrics.size();
-  std::error_code ec;
-  std::filesystem::create_directories(options.out_dir, ec);
-  if (ec) throw Error(options.out_dir + ": cannot create the folder: " + ec.message());
+  make_output_folder(options.out_dir);
   const std::string log_path = options.out_dir + "/runs.log";
 
   // one process per folder: a second `dta bench` on the same folder would append the same runs

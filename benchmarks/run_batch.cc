@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "model/format.h"
 #include "model/scenario.h"
 #include "sim/parallel.h"
 
@@ -11,13 +12,8 @@ namespace dta {
 
 namespace {
 
-// "%.12g": the numbers of the CSV rows and the trace
-std::string num(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.12g", v);
-  return buf;
-}
-std::string num(const std::optional<double>& v) { return v ? num(*v) : std::string(); }
+// an undefined metric is an empty field
+std::string number_or_empty(const std::optional<double>& v) { return v ? number_12g(*v) : std::string(); }
 
 // collects the event log of one run as CSV rows
 class CsvTrace final : public TraceSink {
@@ -29,7 +25,7 @@ class CsvTrace final : public TraceSink {
   void on_event(const TraceEvent& e) override {
     text_ += scenario_ + "," + allocator_ + "," + std::to_string(e.cycle) + "," + std::string(to_string(e.kind)) + "," +
              (e.robot ? std::to_string(e.robot->value) : "") + "," + (e.task ? std::to_string(e.task->value) : "") + "," +
-             num(e.position.x) + "," + num(e.position.y) + "\n";
+             number_12g(e.position.x) + "," + number_12g(e.position.y) + "\n";
   }
   const std::string& rows() const { return text_; }
 
@@ -58,8 +54,8 @@ std::string csv_quote(const std::string& s) {
 std::string csv_row(const std::string& scenario, AllocatorKind k, std::uint64_t seed, const Metrics& m) {
   std::string row = csv_quote(scenario) + "," + std::string(to_string(k)) + "," + std::to_string(seed) + "," +
                     std::to_string(m.tasks_total) + "," + std::to_string(m.tasks_completed) + "," +
-                    num(m.pct_complete) + "," + num(m.reactivity) + "," + num(m.distance_per_task) + "," +
-                    num(m.fleet_distance_per_task) + "," + num(m.utility_achieved) + "," + num(m.fairness) + "," +
+                    number_12g(m.pct_complete) + "," + number_or_empty(m.reactivity) + "," + number_or_empty(m.distance_per_task) + "," +
+                    number_or_empty(m.fleet_distance_per_task) + "," + number_or_empty(m.utility_achieved) + "," + number_12g(m.fairness) + "," +
                     std::to_string(m.messages) + "," + std::to_string(m.messages_dropped) + "," +
                     std::to_string(m.cycles_run);
   for (std::int64_t c : m.messages_by_type) row += "," + std::to_string(c);

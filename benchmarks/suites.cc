@@ -3,31 +3,18 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <map>
 
 #include "model/config.h"
 #include "model/error.h"
-#include "model/hash.h"
+#include "model/format.h"
+#include "model/lists.h"
 #include "sim/allocator_registry.h"
 #include "sim/sim_setup.h"
 
 namespace dta {
 
 namespace {
-
-std::string fmt(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
-std::string short_num(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
 
 GeneratorFamily gen(CapabilityMode mode, bool central = false, Capability cap = Capability::Bomb) {
   GeneratorFamily g;
@@ -120,7 +107,7 @@ std::vector<SuiteDef> build_suites() {
     proximity.variants.push_back(lin);
     for (double m : {125.0, 166.67, 250.0}) {
       for (double s : {50.0, 100.0, 150.0}) {
-        SuiteVariant v = plain("UF sigmoid m=" + short_num(m) + " s=" + short_num(s), AllocatorKind::Utility);
+        SuiteVariant v = plain("UF sigmoid m=" + number_g(m) + " s=" + number_g(s), AllocatorKind::Utility);
         v.proximity = ProximityKind::Sigmoid;
         v.sigmoid_m = m;
         v.sigmoid_s = s;
@@ -173,7 +160,7 @@ std::vector<SuiteDef> build_suites() {
   range.scenarios_per_set = 20;
   for (const std::optional<double>& radius : {std::optional<double>(), std::optional<double>(400.0),
                                               std::optional<double>(200.0), std::optional<double>(100.0)}) {
-    const std::string tag = radius ? " r=" + short_num(*radius) : " r=inf";
+    const std::string tag = radius ? " r=" + number_g(*radius) : " r=inf";
     for (SuiteVariant v : {plain(AllocatorKind::Utility), plain(AllocatorKind::ContractNet),
                            plain(AllocatorKind::Cbba), plain(AllocatorKind::UtilityIntent)}) {
       v.name += tag;
@@ -192,29 +179,29 @@ std::vector<SuiteDef> build_suites() {
 // every simulator option that changes results, for the plan's fingerprint
 void add_sim_settings(const SimOptions& o, std::vector<std::pair<std::string, std::string>>& s) {
   const UtilityParams& u = o.utility;
-  s.emplace_back("weights", fmt(u.weights.proximity) + "/" + fmt(u.weights.priority) + "/" +
-                                fmt(u.weights.suitability) + "/" + fmt(u.weights.rarity));
+  s.emplace_back("weights", number_17g(u.weights.proximity) + "/" + number_17g(u.weights.priority) + "/" +
+                                number_17g(u.weights.suitability) + "/" + number_17g(u.weights.rarity));
   s.emplace_back("proximity", std::string(to_string(u.proximity)));
   s.emplace_back("priority_fn", std::string(to_string(u.priority)));
   s.emplace_back("suitability_fn", std::string(to_string(u.suitability)));
   s.emplace_back("rarity_fn", std::string(to_string(u.rarity)));
-  s.emplace_back("d_max", fmt(u.d_max));
-  s.emplace_back("sigmoid_m", fmt(u.sigmoid_m));
-  s.emplace_back("sigmoid_s", fmt(u.sigmoid_s));
-  s.emplace_back("default_speed", fmt(o.default_speed));
-  s.emplace_back("endurance", fmt(o.endurance));
+  s.emplace_back("d_max", number_17g(u.d_max));
+  s.emplace_back("sigmoid_m", number_17g(u.sigmoid_m));
+  s.emplace_back("sigmoid_s", number_17g(u.sigmoid_s));
+  s.emplace_back("default_speed", number_17g(o.default_speed));
+  s.emplace_back("endurance", number_17g(o.endurance));
   s.emplace_back("max_cycles", std::to_string(o.max_cycles));
   s.emplace_back("cnp_auction_period", std::to_string(o.cnp_auction_period));
   s.emplace_back("cnp_completion_timeout", std::to_string(o.cnp_completion_timeout));
   s.emplace_back("transmitted_private", o.transmitted_private ? "true" : "false");
-  s.emplace_back("message_loss", fmt(o.message_loss));
+  s.emplace_back("message_loss", number_17g(o.message_loss));
   s.emplace_back("oracle", std::string(to_string(o.oracle)));
   s.emplace_back("hungarian_cost", std::string(to_string(o.hungarian_cost)));
-  s.emplace_back("intent_margin", fmt(o.intent_margin));
+  s.emplace_back("intent_margin", number_17g(o.intent_margin));
   s.emplace_back("cbba_bundle_size", std::to_string(o.cbba_bundle_size));
-  s.emplace_back("cbba_discount", fmt(o.cbba_discount));
-  s.emplace_back("comm_range", fmt(o.comm_range));
-  s.emplace_back("central_range", fmt(o.central_range));
+  s.emplace_back("cbba_discount", number_17g(o.cbba_discount));
+  s.emplace_back("comm_range", number_17g(o.comm_range));
+  s.emplace_back("central_range", number_17g(o.central_range));
   // The order above is part of every bench folder's fingerprint, so it stays; the options of
   // allocators registered since follow, in the registry's order.
   for (const AllocatorInfo& a : dta::allocators()) {
@@ -224,7 +211,7 @@ void add_sim_settings(const SimOptions& o, std::vector<std::pair<std::string, st
       if (listed) continue;
       const OptionValue v = option.get(o);
       if (const int* i = std::get_if<int>(&v)) s.emplace_back(option.field, std::to_string(*i));
-      if (const double* d = std::get_if<double>(&v)) s.emplace_back(option.field, fmt(*d));
+      if (const double* d = std::get_if<double>(&v)) s.emplace_back(option.field, number_17g(*d));
       if (const std::string* name = std::get_if<std::string>(&v)) s.emplace_back(option.field, *name);
     }
   }
@@ -239,22 +226,18 @@ const std::vector<SuiteDef>& suites() {
 
 std::vector<std::string> read_bench_config(const std::string& config, const SuiteDef& suite, SuiteRunOptions& opts,
                                            std::ostream& err) {
-  const StudyConfig cfg = read_config_file(config);
+  const ConfigFile file = load_config_file(config);
+  const StudyConfig& cfg = file.config;
   apply_config(cfg, opts.sim);
   opts.area = cfg.area;
-  std::ifstream in(config, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  opts.config_source = std::filesystem::path(config).filename().string() + " (" + hex64(fnv1a(text.str())) + ")";
+  opts.config_source = std::filesystem::path(config).filename().string() + " (" + file.hash + ")";
   if (!cfg.allocators.empty()) {
     err << "dta bench: " << config << ": MobileRobotType is ignored; the suite '" << suite.name
         << "' defines its allocators\n";
   }
   if (!cfg.scenario_files.empty()) err << "dta bench: " << config << ": ScenarioFileName is ignored (use --scenarios DIR)\n";
   if (!cfg.ignored_keys.empty()) {
-    std::string keys;
-    for (const std::string& k : cfg.ignored_keys) keys += (keys.empty() ? "" : ", ") + k;
-    err << "dta bench: " << config << ": ignored keys without meaning here: " << keys << "\n";
+    err << "dta bench: " << config << ": ignored keys without meaning here: " << join_names(cfg.ignored_keys) << "\n";
   }
   return cfg.plot_methods;
 }
@@ -418,7 +401,7 @@ BenchPlan make_plan(const SuiteDef& suite, const SuiteRunOptions& options) {
     if (kept.scenarios.empty()) throw Error(manifest + ": lists no scenario to run");
     plan = std::move(kept);
   }
-  plan.meta.settings.emplace_back("area", fmt(area.width) + "x" + fmt(area.height));
+  plan.meta.settings.emplace_back("area", number_17g(area.width) + "x" + number_17g(area.height));
   add_sim_settings(options.sim, plan.meta.settings);
   if (!options.config_source.empty()) plan.meta.settings.emplace_back("config", options.config_source);
   seal_plan(plan);

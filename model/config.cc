@@ -10,7 +10,6 @@
 //   - any other key is an error naming its line.
 #include "model/config.h"
 
-#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -21,6 +20,8 @@
 
 #include "model/error.h"
 #include "model/file_io.h"
+#include "model/format.h"
+#include "model/hash.h"
 #include "model/scenario.h"
 
 namespace dta {
@@ -33,12 +34,6 @@ std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
     s.remove_suffix(1);
   return s;
-}
-
-std::string num(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
 }
 
 // one `key = value` line
@@ -130,13 +125,18 @@ class ConfigReader {
   }
   // a value in [lo, hi]: the limits a scenario's numbers obey (model/scenario.h)
   double within(const Entry& e, double lo, double hi) const {
-    double v = real(e);
-    if (!(v >= lo && v <= hi)) {
-      char range[64];
-      std::snprintf(range, sizeof range, "[%g, %g]", lo, hi);
-      fail(e.line, e.key + ": " + e.value + " is outside " + range);
-    }
+    const double v = real(e);
+    if (!(v >= lo && v <= hi)) outside(e, lo, hi);
     return v;
+  }
+  // a value in (0, hi]: "must be > 0" at or below 0, "is outside [0, hi]" above hi
+  double positive_within(const Entry& e, double hi) const {
+    const double v = positive(e);
+    if (v > hi) outside(e, 0.0, hi);
+    return v;
+  }
+  [[noreturn]] void outside(const Entry& e, double lo, double hi) const {
+    fail(e.line, e.key + ": " + e.value + " is outside [" + number_g(lo) + ", " + number_g(hi) + "]");
   }
   double weight(const Entry& e) {
     double v = real(e);
@@ -183,7 +183,7 @@ class ConfigReader {
     else if (k == "MobileRobot.Speed")
       config_.default_speed = within(e, kMinSpeed, kMaxSpeed);
     else if (k == "MobileRobot.Endurance")
-      config_.endurance = std::min(positive(e), within(e, 0.0, kMaxEndurance));
+      config_.endurance = positive_within(e, kMaxEndurance);
     else if (k == "World.Width")
       config_.area.width = within(e, kMinAreaSide, kMaxAreaSide);
     else if (k == "World.Height")
@@ -248,10 +248,10 @@ class ConfigReader {
         std::string lines;
         for (int l : weight_lines_) lines += (lines.empty() ? "" : ", ") + std::to_string(l);
         const int line = weight_lines_.empty() ? 1 : weight_lines_.back();
-        fail(line, "the utility weights sum to " + num(sum) + ", not 1 (proximity " +
-                       num(u.weights.proximity) + " + priority " + num(u.weights.priority) +
-                       " + suitability " + num(u.weights.suitability) + " + rarity " +
-                       num(u.weights.rarity) + (lines.empty() ? "" : "; set at lines " + lines) +
+        fail(line, "the utility weights sum to " + number_6g(sum) + ", not 1 (proximity " +
+                       number_6g(u.weights.proximity) + " + priority " + number_6g(u.weights.priority) +
+                       " + suitability " + number_6g(u.weights.suitability) + " + rarity " +
+                       number_6g(u.weights.rarity) + (lines.empty() ? "" : "; set at lines " + lines) +
                        "): correct them, or ask for normalisation (--normalize-weights) to scale "
                        "them to sum to 1");
       }
@@ -278,9 +278,14 @@ StudyConfig parse_config(std::string_view text, const std::string& source,
   return ConfigReader(source, options).read(text);
 }
 
-StudyConfig read_config_file(const std::string& path, const ConfigOptions& options) {
+ConfigFile load_config_file(const std::string& path, const ConfigOptions& options) {
   if (path != "-" && !std::ifstream(path, std::ios::binary)) throw Error(path + ": cannot open configuration file");
-  return parse_config(read_input_text(path), input_name(path), options);
+  const std::string text = read_input_text(path);
+  return ConfigFile{parse_config(text, input_name(path), options), hex64(fnv1a(text))};
+}
+
+StudyConfig read_config_file(const std::string& path, const ConfigOptions& options) {
+  return load_config_file(path, options).config;
 }
 
 }  // namespace dta

@@ -40,6 +40,14 @@ StudyConfig parse_config(std::string_view text, const std::string& source, const
 // `-` reads standard input; a NUL byte or more than 1 GiB is an error (model/file_io.h)
 StudyConfig read_config_file(const std::string& path, const ConfigOptions& options = {});
 
+// A configuration and the fingerprint of the bytes it was read from (16 hex digits of FNV-1a),
+// for the studies whose resumable runs must notice a changed file; one read of the file.
+struct ConfigFile {
+  StudyConfig config;
+  std::string hash;
+};
+ConfigFile load_config_file(const std::string& path, const ConfigOptions& options = {});
+
 // The configuration in canonical form: every key of docs/model.md#configuration-files with its value (numbers in the
 // shortest form that reads back exactly), lists indexed from 0, ignored keys listed with an
 // empty value. parse_config(write_config(c)) gives c back (places in `Located` aside).

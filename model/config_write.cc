@@ -1,19 +1,12 @@
 // The writer of configuration files (docs/model.md#configuration-files), the inverse of parse_config.
-#include <charconv>
 #include <string>
 
 #include "model/config.h"
+#include "model/format.h"
 
 namespace dta {
 
 namespace {
-
-// shortest text that reads back to the same double
-std::string exact(double v) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
 
 void line(std::string& out, std::string_view key, std::string_view value) {
   out.append(key).append(" = ").append(value).append("\n");
@@ -35,24 +28,24 @@ std::string write_config(const StudyConfig& c) {
 
   // the utility function
   const UtilityParams& u = c.utility;
-  line(out, "MobileRobot.ProximityWeight", exact(u.weights.proximity));
-  line(out, "MobileRobot.PriorityWeight", exact(u.weights.priority));
-  line(out, "MobileRobot.SuitabilityWeight", exact(u.weights.suitability));
-  line(out, "MobileRobot.RarityWeight", exact(u.weights.rarity));
+  line(out, "MobileRobot.ProximityWeight", shortest_number(u.weights.proximity));
+  line(out, "MobileRobot.PriorityWeight", shortest_number(u.weights.priority));
+  line(out, "MobileRobot.SuitabilityWeight", shortest_number(u.weights.suitability));
+  line(out, "MobileRobot.RarityWeight", shortest_number(u.weights.rarity));
   line(out, "MobileRobot.ProximityCalculatorClassName", to_string(u.proximity));
   line(out, "MobileRobot.PriorityCalculatorClassName", to_string(u.priority));
   line(out, "MobileRobot.SuitabilityCalculatorClassName", to_string(u.suitability));
   line(out, "MobileRobot.RarityCalculatorClassName", to_string(u.rarity));
-  line(out, "MobileRobot.SigmoidProximityMValue", exact(u.sigmoid_m));
-  line(out, "MobileRobot.SigmoidProximitySValue", exact(u.sigmoid_s));
-  line(out, "MobileRobot.MaxTaskRange", exact(u.d_max));
+  line(out, "MobileRobot.SigmoidProximityMValue", shortest_number(u.sigmoid_m));
+  line(out, "MobileRobot.SigmoidProximitySValue", shortest_number(u.sigmoid_s));
+  line(out, "MobileRobot.MaxTaskRange", shortest_number(u.d_max));
 
   // the fleet and the world
-  line(out, "MobileRobot.Speed", exact(c.default_speed));
-  line(out, "MobileRobot.Endurance", exact(c.endurance));
+  line(out, "MobileRobot.Speed", shortest_number(c.default_speed));
+  line(out, "MobileRobot.Endurance", shortest_number(c.endurance));
   line(out, "AppMaxCycles", std::to_string(c.max_cycles));
-  line(out, "World.Width", exact(c.area.width));
-  line(out, "World.Height", exact(c.area.height));
+  line(out, "World.Width", shortest_number(c.area.width));
+  line(out, "World.Height", shortest_number(c.area.height));
 
   list(out, "ScenarioFileName", c.scenario_files);
   list(out, "PlotMethodNames", c.plot_methods);

@@ -5,8 +5,7 @@
 
 #include <cerrno>
 #include <cstring>
-#include <fstream>
-#include <sstream>
+#include <filesystem>
 
 #include "model/error.h"
 #include "model/file_io.h"
@@ -25,16 +24,10 @@ std::string ResultsLog::line(std::string_view row) {
 ResultsLog::ResultsLog(std::string path, std::string header, BadLine bad, const Accept& accept,
                        const Mismatch& mismatch)
     : path_(std::move(path)) {
+  // a log that exists but cannot be read is an error, never a new log written over it
   std::string text;
-  {
-    std::ifstream in(path_, std::ios::binary);
-    if (in) {
-      existed_ = true;
-      std::ostringstream buf;
-      buf << in.rdbuf();
-      text = buf.str();
-    }
-  }
+  existed_ = std::filesystem::exists(path_);
+  if (existed_) text = read_file_text(path_);
   // the header and the kept rows: what the file must hold after the repair
   std::string kept_text = header + "\n";
   bool repair = !existed_;

@@ -4,23 +4,11 @@
 #include <cstdio>
 
 #include "model/error.h"
+#include "model/format.h"
 
 namespace dta {
 
 namespace {
-
-std::string num(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
-// a limit as people write it (1e+15, 0.001)
-std::string limit(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
 
 std::string robot_name(RobotId id) { return "UAV<" + std::to_string(id.value) + ">"; }
 std::string task_name(TaskId id) { return "T<" + std::to_string(id.value) + ">"; }
@@ -28,8 +16,8 @@ std::string task_name(TaskId id) { return "T<" + std::to_string(id.value) + ">";
 void check_point(const std::string& who, Vec2 p, const Area& area) {
   if (!std::isfinite(p.x) || !std::isfinite(p.y)) throw Error(who + ": position is not finite");
   if (!area.contains(p)) {
-    throw Error(who + ": position (" + num(p.x) + ", " + num(p.y) + ") is outside the area [0, " +
-                num(area.width) + "] x [0, " + num(area.height) + "]");
+    throw Error(who + ": position (" + number_17g(p.x) + ", " + number_17g(p.y) + ") is outside the area [0, " +
+                number_17g(area.width) + "] x [0, " + number_17g(area.height) + "]");
   }
 }
 
@@ -37,15 +25,15 @@ void check_robot(const Robot& r, const Area& area) {
   const std::string who = "robot " + robot_name(r.id);
   check_point(who, r.position, area);
   if (!std::isfinite(r.heading) || r.heading < 0.0 || r.heading >= 360.0) {
-    throw Error(who + ": heading " + num(r.heading) + " is outside [0, 360)");
+    throw Error(who + ": heading " + number_17g(r.heading) + " is outside [0, 360)");
   }
   if (r.speed && !(*r.speed >= kMinSpeed && *r.speed <= kMaxSpeed)) {
-    throw Error(who + ": speed " + num(*r.speed) + " is outside [" + limit(kMinSpeed) + ", " + limit(kMaxSpeed) + "]");
+    throw Error(who + ": speed " + number_17g(*r.speed) + " is outside [" + number_g(kMinSpeed) + ", " + number_g(kMaxSpeed) + "]");
   }
   if (r.capabilities.empty()) throw Error(who + ": needs at least one capability");
   if (r.rank < 0) throw Error(who + ": rank " + std::to_string(r.rank) + " is negative");
   if (!(r.enter_time >= 0.0 && r.enter_time <= kMaxScenarioTime))
-    throw Error(who + ": enter time must be in [0, " + limit(kMaxScenarioTime) + "]");
+    throw Error(who + ": enter time must be in [0, " + number_g(kMaxScenarioTime) + "]");
 }
 
 void check_task(const Task& t, const Area& area) {
@@ -56,7 +44,7 @@ void check_task(const Task& t, const Area& area) {
   }
   if (t.required.empty()) throw Error(who + ": requires at least one capability");
   if (!(t.appear_time >= 0.0 && t.appear_time <= kMaxScenarioTime))
-    throw Error(who + ": appear time must be in [0, " + limit(kMaxScenarioTime) + "]");
+    throw Error(who + ": appear time must be in [0, " + number_g(kMaxScenarioTime) + "]");
 }
 
 }  // namespace
@@ -70,8 +58,8 @@ Scenario::Scenario(Area area, std::vector<Robot> robots, std::vector<Task> tasks
   // the area
   const auto side_ok = [](double side) { return side >= kMinAreaSide && side <= kMaxAreaSide; };
   if (!side_ok(area_.width) || !side_ok(area_.height)) {
-    throw Error("scenario area " + num(area_.width) + " x " + num(area_.height) + " must have a width and height in [" +
-                limit(kMinAreaSide) + ", " + limit(kMaxAreaSide) + "]");
+    throw Error("scenario area " + number_17g(area_.width) + " x " + number_17g(area_.height) + " must have a width and height in [" +
+                number_g(kMinAreaSide) + ", " + number_g(kMaxAreaSide) + "]");
   }
   // dense ids in order, and each value in range
   for (std::size_t i = 0; i < robots_.size(); ++i) {
@@ -117,18 +105,18 @@ Scenario::Scenario(Area area, std::vector<Robot> robots, std::vector<Task> tasks
     }
     if (tasks_[tasks_introduced].appear_time != time) {
       throw Error(what + ": task " + task_name(id) + " has appear time " +
-                  num(tasks_[tasks_introduced].appear_time) + " but its command is at time " +
-                  num(time));
+                  number_17g(tasks_[tasks_introduced].appear_time) + " but its command is at time " +
+                  number_17g(time));
     }
     ++tasks_introduced;
   };
   for (std::size_t e = 0; e < events_.size(); ++e) {
     const Event& ev = events_[e];
-    const std::string what = "event " + std::to_string(e) + " (time " + num(ev.time) + ")";
+    const std::string what = "event " + std::to_string(e) + " (time " + number_17g(ev.time) + ")";
     if (!(ev.time >= 0.0 && ev.time <= kMaxScenarioTime))
-      throw Error(what + ": time must be in [0, " + limit(kMaxScenarioTime) + "]");
+      throw Error(what + ": time must be in [0, " + number_g(kMaxScenarioTime) + "]");
     if (ev.time < last_time) {
-      throw Error(what + ": time goes back (the previous command is at time " + num(last_time) +
+      throw Error(what + ": time goes back (the previous command is at time " + number_17g(last_time) +
                   ")");
     }
     last_time = ev.time;
@@ -143,7 +131,7 @@ Scenario::Scenario(Area area, std::vector<Robot> robots, std::vector<Task> tasks
       }
       if (robots_[r].enter_time != ev.time) {
         throw Error(what + ": robot " + robot_name(enters->robot) + " has enter time " +
-                    num(robots_[r].enter_time) + " but its command is at time " + num(ev.time));
+                    number_17g(robots_[r].enter_time) + " but its command is at time " + number_17g(ev.time));
       }
       robot_state[r] = State::Present;
       ++robots_entered;
@@ -194,14 +182,14 @@ std::vector<std::string> scenario_notes(const Scenario& scenario, int max_cycles
   std::string first_past;
   for (const Event& ev : scenario.events()) {
     if (std::ceil(ev.time) >= static_cast<double>(max_cycles)) {
-      if (past_horizon++ == 0) first_past = num(ev.time);
+      if (past_horizon++ == 0) first_past = number_17g(ev.time);
       continue;
     }
     if (const auto* fails = std::get_if<RobotFails>(&ev.body)) {
       failed[static_cast<std::size_t>(fails->robot.value)] = true;
     } else if (const auto* sent = std::get_if<TaskTransmitted>(&ev.body)) {
       if (failed[static_cast<std::size_t>(sent->to.value)]) {
-        notes.push_back(task_name(sent->task) + " is transmitted to " + robot_name(sent->to) + " at time " + num(ev.time) +
+        notes.push_back(task_name(sent->task) + " is transmitted to " + robot_name(sent->to) + " at time " + number_17g(ev.time) +
                         ", after it failed: no robot hears of it");
       }
     }

@@ -39,6 +39,7 @@
 
 #include "model/error.h"
 #include "model/file_io.h"
+#include "model/format.h"
 #include "model/scenario.h"
 
 namespace dta {
@@ -57,22 +58,13 @@ bool is_number_char(char c) { return is_word_char(c) || c == '.' || c == '+' || 
 
 // shortest text that reads back to exactly v (std::to_chars), with ".0" added to integers
 std::string format_number(double v) {
-  char buf[64];
-  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  std::string s(buf, end);
+  std::string s = shortest_number(v);
   if (s.find_first_of(".en") == std::string::npos) s += ".0";
   return s;
 }
 
-// a short rendering of a value for messages
-std::string brief(double v) {
-  char buf[64];
-  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, end);
-}
-
 // the range an area's width and height must lie in
-std::string area_range() { return "[" + brief(kMinAreaSide) + ", " + brief(kMaxAreaSide) + "]"; }
+std::string area_range() { return "[" + shortest_number(kMinAreaSide) + ", " + shortest_number(kMaxAreaSide) + "]"; }
 
 struct Pos {
   std::size_t line = 1;
@@ -309,13 +301,13 @@ class Parser {
     auto [x, xt] = read_real("x coordinate");
     if (x < 0.0 || x > area_.width) {
       fail(xt.pos, "x coordinate " + quoted(xt.text) + " is outside the area: x must be in [0, " +
-                       brief(area_.width) + "]" + area_hint());
+                       shortest_number(area_.width) + "]" + area_hint());
     }
     expect_char(',', "',' between the x and y coordinates");
     auto [y, yt] = read_real("y coordinate");
     if (y < 0.0 || y > area_.height) {
       fail(yt.pos, "y coordinate " + quoted(yt.text) + " is outside the area: y must be in [0, " +
-                       brief(area_.height) + "]" + area_hint());
+                       shortest_number(area_.height) + "]" + area_hint());
     }
     expect_char('>', "'>' after the y coordinate");
     return {x, y};
@@ -470,12 +462,12 @@ class Parser {
     auto [time, tt] = read_real("time");
     if (time < 0.0) fail(tt.pos, "time " + quoted(tt.text) + " is negative");
     if (time > kMaxScenarioTime) {
-      fail(tt.pos, "time " + quoted(tt.text) + " is past the largest time a scenario may hold (" + brief(kMaxScenarioTime) +
+      fail(tt.pos, "time " + quoted(tt.text) + " is past the largest time a scenario may hold (" + shortest_number(kMaxScenarioTime) +
                        " cycles)");
     }
     if (time < last_time_) {
       fail(tt.pos, "time " + quoted(tt.text) + " is earlier than the previous command's time " +
-                       brief(last_time_) + " (times must not decrease)");
+                       shortest_number(last_time_) + " (times must not decrease)");
     }
     last_time_ = time;
     expect_char(':', "':' after the time");
@@ -542,7 +534,7 @@ class Parser {
       expect_char('<', "'<' after 'speed'");
       auto [v, vt] = read_real("speed");
       if (!(v >= kMinSpeed && v <= kMaxSpeed)) {
-        fail(vt.pos, "speed " + quoted(vt.text) + " is outside [" + brief(kMinSpeed) + ", " + brief(kMaxSpeed) + "]");
+        fail(vt.pos, "speed " + quoted(vt.text) + " is outside [" + shortest_number(kMinSpeed) + ", " + shortest_number(kMaxSpeed) + "]");
       }
       r.speed = v;
       expect_char('>', "'>' after the speed");

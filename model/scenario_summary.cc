@@ -1,8 +1,7 @@
 #include "model/scenario_summary.h"
 
-#include <charconv>
-
 #include "model/error.h"
+#include "model/format.h"
 
 namespace dta {
 
@@ -11,13 +10,6 @@ namespace {
 // "1 robot", "2 robots"
 std::string count(std::size_t n, const char* one, const char* many) {
   return std::to_string(n) + " " + (n == 1 ? one : many);
-}
-
-// the shortest form that reads back to the same double
-std::string number(double v) {
-  char buf[64];
-  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, end);
 }
 
 }  // namespace
@@ -39,8 +31,8 @@ std::string scenario_summary(const Scenario& s, const UtilityFunction& uf) {
       count(s.events().size(), "event", "events") + " (" + std::to_string(kinds[0]) + " enters, " +
       std::to_string(kinds[1]) + " appears, " + std::to_string(kinds[2]) + " generates, " +
       std::to_string(kinds[3]) + " fails, " + std::to_string(kinds[4]) + " transmitted), time " +
-      number(s.events().front().time) + " to " + number(s.events().back().time) + ", area " +
-      number(s.area().width) + "x" + number(s.area().height) + ", capabilities: robots " +
+      shortest_number(s.events().front().time) + " to " + shortest_number(s.events().back().time) + ", area " +
+      shortest_number(s.area().width) + "x" + shortest_number(s.area().height) + ", capabilities: robots " +
       (robot_caps.empty() ? "none" : to_file_list(robot_caps)) + "; tasks " +
       (task_caps.empty() ? "none" : to_file_list(task_caps));
   if (!orphans.empty()) {

@@ -1,11 +1,13 @@
 // The keys of the seed streams a study derives with derive_seed (model/random.h): one place,
 // so two layers that must draw the same stream (the benchmark harness and the tuner's pools
-// both seed a scenario's run with kRunStream) cannot drift apart, and two that must not never
+// both seed a scenario's run with kRun, through run_seed) cannot drift apart, and two that must not never
 // share a key. Each is its name in ASCII, so a key read in a log or a debugger says what it is.
 // Changing any of them changes every result (runs.csv, gap.csv, result.json, the golden hashes).
 #pragma once
 
 #include <cstdint>
+
+#include "model/random.h"
 
 namespace dta::seed_streams {
 
@@ -22,5 +24,11 @@ inline constexpr std::uint64_t kRepeat = 0x726570ULL;  // "rep"
 inline constexpr std::uint64_t kBootstrap = 0x626f6f74ULL;  // "boot"
 // the random search's draws: derive_seed(search seed, {kRandomSearch})
 inline constexpr std::uint64_t kRandomSearch = 0x72616e64ULL;  // "rand"
+// the message-loss draws of a run: derive_seed(run seed, {kLoss, 0}), apart from the robots'
+// own streams derive_seed(run seed, {robot id})
+inline constexpr std::uint64_t kLoss = 0x6c6f7373;  // "loss"
+
+// the seed of a scenario's run in `dta bench`, `dta tune`'s pools and `dta eval`
+inline std::uint64_t run_seed(std::uint64_t scenario_seed) { return derive_seed(scenario_seed, {kRun}); }
 
 }  // namespace dta::seed_streams

@@ -5,19 +5,9 @@
 #include <limits>
 
 #include "model/error.h"
+#include "model/format.h"
 
 namespace dta {
-
-namespace {
-
-// a number for messages: up to 6 significant digits, so 0.50+0.15+0.16+0.16 prints 0.97
-std::string num(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
-
-}  // namespace
 
 // the name tables: our name first, then the study's class name
 const std::vector<NamedValue<ProximityKind>>& proximity_kinds() {
@@ -92,7 +82,7 @@ std::string_view to_string(Eligibility e) {
 UtilityWeights UtilityWeights::normalized() const {
   const double s = sum();
   if (!std::isfinite(s) || s <= 0.0) {
-    throw Error("utility weights sum to " + num(s) +
+    throw Error("utility weights sum to " + number_6g(s) +
                 ": cannot normalise weights whose sum is not positive");
   }
   return {proximity / s, priority / s, suitability / s, rarity / s};
@@ -111,22 +101,22 @@ void UtilityParams::validate() const {
     if (!std::isfinite(w.value))
       throw Error(std::string("utility ") + w.field + " is not a finite number");
     if (w.value < 0.0)
-      throw Error(std::string("utility ") + w.field + " = " + num(w.value) + " is negative");
+      throw Error(std::string("utility ") + w.field + " = " + number_6g(w.value) + " is negative");
   }
   // the weights sum to 1
   const double s = weights.sum();
   if (std::fabs(s - 1.0) > 1e-6) {
-    throw Error("utility weights sum to " + num(s) + " (proximity " + num(weights.proximity) +
-                " + priority " + num(weights.priority) + " + suitability " +
-                num(weights.suitability) + " + rarity " + num(weights.rarity) +
+    throw Error("utility weights sum to " + number_6g(s) + " (proximity " + number_6g(weights.proximity) +
+                " + priority " + number_6g(weights.priority) + " + suitability " +
+                number_6g(weights.suitability) + " + rarity " + number_6g(weights.rarity) +
                 "), not 1: correct them, or ask for normalisation (--normalize-weights) to scale "
                 "them to sum to 1");
   }
   if (!std::isfinite(d_max) || d_max <= 0.0)
-    throw Error("utility d_max = " + num(d_max) + " must be a positive number");
+    throw Error("utility d_max = " + number_6g(d_max) + " must be a positive number");
   if (!std::isfinite(sigmoid_m)) throw Error("utility sigmoid_m is not a finite number");
   if (!std::isfinite(sigmoid_s) || sigmoid_s <= 0.0) {
-    throw Error("utility sigmoid_s = " + num(sigmoid_s) + " must be a positive number");
+    throw Error("utility sigmoid_s = " + number_6g(sigmoid_s) + " must be a positive number");
   }
 }
 

@@ -13,7 +13,9 @@
 
 #include "model/config.h"
 #include "model/error.h"
+#include "model/format.h"
 #include "model/file_io.h"
+#include "model/lists.h"
 #include "plots/gnuplot.h"
 #include "sim/stats.h"
 
@@ -23,7 +25,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-using gnuplot::number;
 
 // ---- the inputs' files ----
 
@@ -336,7 +337,7 @@ void write_point(std::ostream& o, const ChartPoint& p) {
   if (p.count == 0) {
     o << " ? ? ?";
   } else {
-    o << ' ' << number(p.mean) << ' ' << number(p.ci_low.value_or(p.mean)) << ' ' << number(p.ci_high.value_or(p.mean));
+    o << ' ' << shortest_number(p.mean) << ' ' << shortest_number(p.ci_low.value_or(p.mean)) << ' ' << shortest_number(p.ci_high.value_or(p.mean));
   }
   o << ' ' << p.count << ' ' << p.undefined;
 }
@@ -398,7 +399,7 @@ Figure gap_ratio_figure(const GapRatioChartData& data) {
   write_allocator_columns(o, data.allocators);
   o << "\n";
   for (std::size_t x = 0; x < data.ratios.size(); ++x) {
-    o << number(data.ratios[x]) << ' ' << data.scenarios_per_ratio[x];
+    o << shortest_number(data.ratios[x]) << ' ' << data.scenarios_per_ratio[x];
     for (const std::vector<ChartPoint>& series : data.series) write_point(o, series[x]);
     o << "\n";
   }
@@ -415,7 +416,7 @@ Figure gap_ratio_figure(const GapRatioChartData& data) {
   c << "set yrange [0:*]\n";
   // a little room on both sides of the ratios (log axis), not whole decades
   if (!data.ratios.empty()) {
-    c << "set xrange [" << number(data.ratios.front() / 1.5) << ":" << number(data.ratios.back() * 1.5) << "]\n";
+    c << "set xrange [" << shortest_number(data.ratios.front() / 1.5) << ":" << shortest_number(data.ratios.back() * 1.5) << "]\n";
   }
   c << "plot ";
   const double k = static_cast<double>(data.allocators.size());
@@ -425,7 +426,7 @@ Figure gap_ratio_figure(const GapRatioChartData& data) {
     // each allocator's points shifted by a few percent along the log axis so that the bars of
     // one x do not hide each other; the interval drawn within [0, 100] % as in gap_by_family
     const double shift = std::pow(1.03, static_cast<double>(a) - (k - 1.0) / 2.0);
-    c << (a == 0 ? gnuplot::quoted(f.stem + ".dat") : std::string("\"\"")) << " using ($1*" << number(shift) << "):" << col
+    c << (a == 0 ? gnuplot::quoted(f.stem + ".dat") : std::string("\"\"")) << " using ($1*" << shortest_number(shift) << "):" << col
       << ":(column(" << col + 1 << ") < 0 ? 0 : column(" << col + 1 << ")):(column(" << col + 2 << ") > 100 ? 100 : column("
       << col + 2 << ")) with yerrorlines lw 2 lc " << a + 1 << " pt " << (a % 12 + 1) << " title "
       << gnuplot::quoted(data.allocators[a]);
@@ -512,9 +513,9 @@ std::vector<Figure> growth_figures(const std::vector<GrowthSeries>& series) {
         << " m=" << series[s].m << "\n";
       for (const GrowthPoint& p : series[s].points) {
         if (seconds) {
-          o << number(p.n) << ' ' << number(p.seconds_median) << ' ' << number(p.seconds_min) << ' ' << number(p.seconds_max);
+          o << shortest_number(p.n) << ' ' << shortest_number(p.seconds_median) << ' ' << shortest_number(p.seconds_min) << ' ' << shortest_number(p.seconds_max);
         } else {
-          o << number(p.n) << ' ' << number(p.nodes_median) << ' ' << number(p.nodes_min) << ' ' << number(p.nodes_max);
+          o << shortest_number(p.n) << ' ' << shortest_number(p.nodes_median) << ' ' << shortest_number(p.nodes_min) << ' ' << shortest_number(p.nodes_max);
         }
         o << ' ' << p.count << ' ' << p.proven << "\n";
       }
@@ -640,22 +641,22 @@ std::vector<Figure> tune_figures(const TuneTrace& trace) {
     for (std::size_t p = 0; p < phases.size(); ++p) {
       Block b{phases[p].second, phase_styles[p], {}};
       for (const TraceEvaluation& e : rep.evaluations) {
-        if (e.phase == phases[p].first) b.lines += std::to_string(e.index) + ' ' + number(e.objective) + "\n";
+        if (e.phase == phases[p].first) b.lines += std::to_string(e.index) + ' ' + shortest_number(e.objective) + "\n";
       }
       if (!b.lines.empty()) blocks.push_back(std::move(b));
     }
     for (const bool random : {false, true}) {
       Block b{random ? "best so far, random search" : "best so far, references and search",
               random ? "steps lw 2 dt 2 lc 3" : "steps lw 2 lc 2", {}};
-      for (const auto& [x, best] : best_so_far(rep, trace.maximize, random)) b.lines += std::to_string(x) + ' ' + number(best) + "\n";
+      for (const auto& [x, best] : best_so_far(rep, trace.maximize, random)) b.lines += std::to_string(x) + ' ' + shortest_number(best) + "\n";
       if (!b.lines.empty()) blocks.push_back(std::move(b));
     }
     blocks.push_back({"test pool: default, J = " + fixed("%.4f", rep.test_default), "points pt 4 ps 2 lw 2 lc 7",
-                      std::to_string(test_x) + ' ' + number(rep.test_default) + "\n"});
+                      std::to_string(test_x) + ' ' + shortest_number(rep.test_default) + "\n"});
     blocks.push_back({"test pool: picked, J = " + fixed("%.4f", rep.test_picked) + " (picked - default " +
                           fixed("%+.4f", rep.test_picked - rep.test_default) + ", 95% CI [" + fixed("%.4f", rep.test_ci_low) +
                           ", " + fixed("%.4f", rep.test_ci_high) + "])",
-                      "points pt 3 ps 2.5 lw 2 lc 6", std::to_string(test_x) + ' ' + number(rep.test_picked) + "\n"});
+                      "points pt 3 ps 2.5 lw 2 lc 6", std::to_string(test_x) + ' ' + shortest_number(rep.test_picked) + "\n"});
 
     std::ostringstream o;
     o << "# dta tune trace: objective " << trace.objective << " (" << (trace.maximize ? "maximised" : "minimised")
@@ -772,9 +773,7 @@ void run_plot_command(const PlotCommand& a, std::ostream& out, std::ostream& err
     std::vector<std::string> ignored;
     for (const std::string& m : chart_methods_of(cfg.plot_methods, &ignored)) o.methods.push_back(m);
     if (!ignored.empty()) {
-      std::string names;
-      for (const std::string& n : ignored) names += (names.empty() ? "" : ", ") + n;
-      err << "dta plot: " << a.config << ": PlotMethodNames that are not charts are ignored: " << names << "\n";
+      err << "dta plot: " << a.config << ": PlotMethodNames that are not charts are ignored: " << join_names(ignored) << "\n";
     }
   }
   if (kind != PlotInput::bench && !o.methods.empty()) {

@@ -2,12 +2,12 @@
 
 #include <sys/wait.h>
 
-#include <charconv>
 #include <cstdlib>
 #include <filesystem>
 
 #include "model/error.h"
 #include "model/file_io.h"
+#include "model/format.h"
 
 namespace dta::gnuplot {
 
@@ -26,12 +26,6 @@ std::string shell_quoted(const std::string& text) {
 }
 
 }  // namespace
-
-std::string number(double v) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
 
 std::string quoted(std::string_view text) {
   std::string s = "\"";
@@ -64,7 +58,7 @@ std::string terminal(const PlotOptions& options) {
       return "set terminal svg size " + std::to_string(options.width) + "," + std::to_string(options.height) +
              " noenhanced font \"sans,10\"\n";
     case PlotFormat::pdf:
-      return "set terminal pdfcairo size " + number(options.width / 100.0) + "in," + number(options.height / 100.0) +
+      return "set terminal pdfcairo size " + shortest_number(options.width / 100.0) + "in," + shortest_number(options.height / 100.0) +
              "in noenhanced font \"sans,8\"\n";
   }
   return {};

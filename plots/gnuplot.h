@@ -1,4 +1,4 @@
-// Pieces shared by the chart writers (plots.h, figures.h): numbers and strings in gnuplot's
+// Pieces shared by the chart writers (plots.h, figures.h): strings in gnuplot's
 // syntax, the terminal line of an output format, and running gnuplot on a generated script.
 //
 //   std::string s = dta::gnuplot::terminal(options) + "set output " + dta::gnuplot::quoted("a.png") + "\n...";
@@ -13,8 +13,6 @@
 
 namespace dta::gnuplot {
 
-// the shortest text that reads back as v
-std::string number(double v);
 // a gnuplot double-quoted string (a line break becomes \n)
 std::string quoted(std::string_view text);
 // a file-name-safe version of a name (letters, digits, '-', '.', others as '_')

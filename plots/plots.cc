@@ -17,6 +17,7 @@
 #include <utility>
 
 #include "model/error.h"
+#include "model/format.h"
 #include "model/generator.h"
 #include "plots/gnuplot.h"
 #include "sim/stats.h"
@@ -83,10 +84,9 @@ std::optional<double> value_at(const RunRow& row, std::size_t c) {
   return row.values[c];
 }
 
-using gnuplot::number;
 using gnuplot::safe_name;
 
-std::string opt_text(const std::optional<double>& v) { return v ? number(*v) : std::string("?"); }
+std::string opt_text(const std::optional<double>& v) { return v ? shortest_number(*v) : std::string("?"); }
 
 }  // namespace
 
@@ -275,7 +275,7 @@ std::string chart_data_text(const Chart& chart) {
     if (s > 0) o << "\n\n";
     o << "# series " << s << ": " << chart.series[s].title << "\n";
     for (const ChartPoint& p : chart.series[s].points) {
-      o << number(p.x) << ' ' << number(p.mean) << ' ' << opt_text(p.ci_low) << ' ' << opt_text(p.ci_high) << ' '
+      o << shortest_number(p.x) << ' ' << shortest_number(p.mean) << ' ' << opt_text(p.ci_low) << ' ' << opt_text(p.ci_high) << ' '
         << p.count << ' ' << p.undefined << "\n";
     }
   }

@@ -32,10 +32,14 @@
 
 namespace dta {
 
+// the workers a call with `threads` runs on: threads, or for threads <= 0 the concurrency oneTBB
+// sees (the cores this process may use); what progress and summary lines report
+inline int worker_count(int threads) { return threads > 0 ? threads : tbb::info::default_concurrency(); }
+
 // threads <= 0: the machine's concurrency
 template <class Body>
 void run_workers(int threads, Body&& body) {
-  const int n = threads > 0 ? threads : tbb::info::default_concurrency();
+  const int n = worker_count(threads);
 #if defined(__SANITIZE_THREAD__)
   std::mutex mu;
   std::exception_ptr first;
@@ -74,7 +78,7 @@ void run_workers(int threads, Body&& body) {
 template <class F>
 void parallel_for(std::size_t count, int threads, F&& f) {
   if (count == 0) return;
-  const int n = threads > 0 ? threads : tbb::info::default_concurrency();
+  const int n = worker_count(threads);
   const int workers = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(n), count));
   std::atomic<std::size_t> next{0};
   std::atomic<bool> failed{false};

@@ -6,13 +6,11 @@
 #include <variant>
 
 #include "model/error.h"
+#include "model/seed_streams.h"
 
 namespace dta {
 
 namespace {
-
-// key of the message-loss stream, apart from the per-robot streams derive_seed(seed, {id})
-constexpr std::uint64_t kLossStream = 0x6c6f7373;  // "loss"
 
 // the cycle a step at time t runs in: the first k >= t (beyond the horizon: never)
 int event_cycle(double time, int max_cycles) {
@@ -32,7 +30,7 @@ Simulation::Simulation(const Scenario& scenario, const CapabilityData& data, All
       model_(options.utility, data),
       network_(this),
       fleet_(this),
-      loss_rng_(derive_seed(seed, {kLossStream, 0})) {
+      loss_rng_(derive_seed(seed, {seed_streams::kLoss, 0})) {
   options_.validate();
   const std::size_t n_robots = scenario.robots().size();
   const std::size_t n_tasks = scenario.tasks().size();

@@ -5,20 +5,10 @@
 #include <string>
 
 #include "model/error.h"
+#include "model/format.h"
 #include "sim/simulation.h"
 
 namespace dta {
-
-namespace {
-
-// "%.12g": the numbers of the state and weights lines
-std::string num(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.12g", v);
-  return buf;
-}
-
-}  // namespace
 
 void write_utility_table(const Scenario& scenario, const CapabilityData& data, AllocatorKind kind,
                          const SimOptions& options, std::uint64_t seed, int robot, int time, std::ostream& out) {
@@ -38,13 +28,13 @@ void write_utility_table(const Scenario& scenario, const CapabilityData& data, A
   const std::optional<TaskId> target = agent.target();
 
   out << "UAV<" << robot << "> (" << to_file_list(caps) << "), " << to_string(kind) << ", at cycle " << time
-      << " after its decision: position (" << num(self.position.x) << ", " << num(self.position.y) << "), energy "
-      << num(self.energy) << (sim.failed(id) ? ", FAILED" : "") << ", target "
+      << " after its decision: position (" << number_12g(self.position.x) << ", " << number_12g(self.position.y) << "), energy "
+      << number_12g(self.energy) << (sim.failed(id) ? ", FAILED" : "") << ", target "
       << (target ? "T<" + std::to_string(target->value) + ">" : std::string("none")) << "\n";
   const UtilityFunction& u = sim.utility_model().function();
   const UtilityWeights& w = u.params().weights;
-  out << "U = " << num(w.proximity) << " D + " << num(w.priority) << " P + " << num(w.suitability) << " S + "
-      << num(w.rarity) << " R (0 if not eligible)\n";
+  out << "U = " << number_12g(w.proximity) << " D + " << number_12g(w.priority) << " P + " << number_12g(w.suitability) << " S + "
+      << number_12g(w.rarity) << " R (0 if not eligible)\n";
   char row[2048];  // a row is far shorter: the capability list is at most a few hundred characters
   std::snprintf(row, sizeof row, "%-2s %-8s %-4s %-22s %10s %9s %9s %9s %9s %10s  %s\n", "", "task", "p", "requires",
                 "distance", "D", "P", "S", "R", "U", "eligibility");

@@ -1,11 +1,12 @@
 #include "solvers/result_format.h"
 
-#include <charconv>
 #include <cstdint>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <vector>
+
+#include "model/format.h"
 
 namespace dta::solvers {
 
@@ -54,12 +55,6 @@ std::string format(const Report& r, bool json) {
   return out.str();
 }
 
-// the shortest form that reads back to the same double
-std::string shortest(double x) {
-  char buffer[64];
-  return std::string(buffer, std::to_chars(buffer, buffer + sizeof buffer, x).ptr);
-}
-
 }  // namespace
 
 std::string format_knapsack_result(const KnapsackResult& r, bool json) {
@@ -86,7 +81,7 @@ std::string format_assignment_result(const AssignmentResult& r, bool json) {
   std::ostringstream out;
   out << "problem: lap\nstatus: " << std::string(to_string(r.status)) << "\n";
   if (assigned) {
-    out << "value: " << shortest(r.total_cost) << "\nbound: " << shortest(r.dual_bound) << "\nassignment:";
+    out << "value: " << shortest_number(r.total_cost) << "\nbound: " << shortest_number(r.dual_bound) << "\nassignment:";
     for (int c : r.row_to_col) out << ' ' << c;
     out << "\n";
   }

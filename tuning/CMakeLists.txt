@@ -7,7 +7,7 @@ add_library(dta_tuning
   tune_study.cc
 )
 target_include_directories(dta_tuning PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(dta_tuning PUBLIC dta_sim dta_model PRIVATE dta::nlopt TBB::tbb nlohmann_json::nlohmann_json dta_build_flags)
+target_link_libraries(dta_tuning PUBLIC dta_sim dta_model PRIVATE dta::nlopt nlohmann_json::nlohmann_json dta_build_flags)
 
 if(DTA_BUILD_TESTS)
   dta_add_test(tuning_test

@@ -3,9 +3,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
-#include <thread>
 
 #include "model/capability_data.h"
 #include "model/config.h"
@@ -14,6 +11,7 @@
 #include "model/lists.h"
 #include "model/random.h"
 #include "model/seed_streams.h"
+#include "sim/parallel.h"
 #include "sim/sim_setup.h"
 #include "tuning/tuner.h"
 
@@ -31,18 +29,6 @@ double to_double(const std::string& text, const std::string& what) {
   return v;
 }
 
-// "1,2,5" -> {1, 2, 5}: whole numbers in [1, 10^6] in any form to_double reads
-std::vector<int> to_counts(const std::string& text, const std::string& what) {
-  std::vector<int> out;
-  for (const std::string& item : split_names(text)) {
-    const double v = to_double(item, what);
-    if (v < 1 || v > 1e6 || v != std::floor(v)) throw Error(what + ": '" + item + "' is not a positive integer");
-    out.push_back(static_cast<int>(v));
-  }
-  if (out.empty()) throw Error(what + ": the list is empty");
-  return out;
-}
-
 // the simulator options and area of a --config file (or the defaults), and a note of its source
 struct BaseConfig {
   SimOptions sim;
@@ -53,18 +39,14 @@ struct BaseConfig {
 BaseConfig read_base(const std::string& config, std::ostream& err) {
   BaseConfig b;
   if (config.empty()) return b;
-  const StudyConfig cfg = read_config_file(config);
+  const ConfigFile file = load_config_file(config);
+  const StudyConfig& cfg = file.config;
   apply_config(cfg, b.sim);
   b.area = cfg.area;
   // the file's hash goes into the run's fingerprint: a changed config is a different run
-  std::ifstream in(config, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  b.source = config + " (" + hex64(fnv1a(text.str())) + ")";
+  b.source = config + " (" + file.hash + ")";
   if (!cfg.ignored_keys.empty()) {
-    std::string keys;
-    for (const std::string& k : cfg.ignored_keys) keys += (keys.empty() ? "" : ", ") + k;
-    err << "dta: " << config << ": ignored keys without meaning here: " << keys << "\n";
+    err << "dta: " << config << ": ignored keys without meaning here: " << join_names(cfg.ignored_keys) << "\n";
   }
   return b;
 }
@@ -151,8 +133,8 @@ void run_tune_study(const TuneStudyArgs& a, const std::string& data_dir, std::os
   o.search.global_share = a.global_share;
   o.search.budget = a.budget;
   o.pools.families = parse_family_list(a.family, base.area);
-  o.pools.task_counts = to_counts(a.tasks, "--tasks");
-  o.pools.robot_counts = to_counts(a.robots, "--robots");
+  o.pools.task_counts = parse_count_list(a.tasks, "--tasks");
+  o.pools.robot_counts = parse_count_list(a.robots, "--robots");
   o.train = a.train;
   o.validation = a.validation;
   o.test = a.test;
@@ -180,7 +162,7 @@ void run_tune_study(const TuneStudyArgs& a, const std::string& data_dir, std::os
                 "tune: %d evaluations logged in %.2f s wall time on %d threads; outputs in %s (result.json, report.md, "
                 "evaluations*.csv, timing.json)\n",
                 r.evaluations, r.wall_seconds,
-                a.threads > 0 ? a.threads : static_cast<int>(std::thread::hardware_concurrency()), a.out.c_str());
+                worker_count(a.threads), a.out.c_str());
   out << line;
 }
 
@@ -208,7 +190,7 @@ void run_eval_study(const EvalStudyArgs& a, const std::string& data_dir, std::os
     scenario_seed_value = scenario_seed(key, a.seed);
     scenario = generate_scenario_from_seed(key, scenario_seed_value, data);
   }
-  const std::uint64_t rs = a.run_seed ? *a.run_seed : derive_seed(scenario_seed_value, {seed_streams::kRun});
+  const std::uint64_t rs = a.run_seed ? *a.run_seed : seed_streams::run_seed(scenario_seed_value);
   Metrics m;
   const std::optional<double> j = evaluate_one(scenario, data, base.sim, allocator, t, objective, rs, &m);
   // "%.17g": every double reads back exactly

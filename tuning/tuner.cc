@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -13,8 +12,8 @@
 
 #include "model/error.h"
 #include "model/file_io.h"
+#include "model/format.h"
 #include "model/random.h"
-#include "model/hash.h"
 #include "model/results_log.h"
 #include "model/seed_streams.h"
 #include "sim/parallel.h"
@@ -66,13 +65,6 @@ std::optional<double> metric_value(TuneMetric m, const Metrics& r) {
   return std::nullopt;
 }
 
-// "%.17g": what the log and the fingerprint write, read back exactly by strtod
-std::string exact(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
 }  // namespace
 
 std::optional<double> ObjectiveSpec::score(const Metrics& m) const {
@@ -93,7 +85,7 @@ std::optional<double> ObjectiveSpec::score(const Metrics& m) const {
 std::string ObjectiveSpec::text() const {
   if (terms.size() == 1 && terms.front().weight == 1.0) return std::string(to_string(terms.front().metric));
   std::string s;
-  for (const Term& t : terms) s += (s.empty() ? "" : ",") + std::string(to_string(t.metric)) + ":" + exact(t.weight);
+  for (const Term& t : terms) s += (s.empty() ? "" : ",") + std::string(to_string(t.metric)) + ":" + number_17g(t.weight);
   return s;
 }
 
@@ -172,7 +164,7 @@ std::vector<PoolEntry> make_pool(const PoolSpec& spec, PoolKind kind, int size, 
     e.key.robots = spec.robot_counts[set % spec.robot_counts.size()];
     e.key.index = static_cast<int>(u / (nf * ns));
     e.scenario_seed = scenario_seed(e.key, base);
-    e.run_seed = derive_seed(e.scenario_seed, {seed_streams::kRun});  // as the benchmark harness
+    e.run_seed = seed_streams::run_seed(e.scenario_seed);  // as the benchmark harness
     pool.push_back(e);
   }
   return pool;
@@ -246,26 +238,26 @@ using Clock = std::chrono::steady_clock;
 std::string fingerprint_text(const TuneOptions& o) {
   std::ostringstream s;
   s << "dta tune 1\nobjective " << o.objective.text() << "\nalgorithm " << to_string(o.search.algorithm) << " local "
-    << to_string(o.search.local) << " share " << (o.search.global_share ? exact(*o.search.global_share) : "none")
+    << to_string(o.search.local) << " share " << (o.search.global_share ? number_17g(*o.search.global_share) : "none")
     << " budget " << o.search.budget << "\nseed " << o.seed << "\npools " << o.train << " " << o.validation << " "
     << o.test << " candidates " << o.candidates << " random " << o.random_reference << " repeat " << o.repeat
     << "\nfamilies";
-  for (const auto& f : o.pools.families) s << " " << f.name() << "@" << exact(f.area.width) << "x" << exact(f.area.height);
+  for (const auto& f : o.pools.families) s << " " << f.name() << "@" << number_17g(f.area.width) << "x" << number_17g(f.area.height);
   s << "\ntasks";
   for (int c : o.pools.task_counts) s << " " << c;
   s << "\nrobots";
   for (int c : o.pools.robot_counts) s << " " << c;
-  s << "\nbase " << describe(o.space.base) << " exact " << exact(o.space.base.utility.weights.proximity) << " "
-    << exact(o.space.base.utility.weights.priority) << " " << exact(o.space.base.utility.weights.suitability) << " "
-    << exact(o.space.base.utility.weights.rarity) << " proximity " << to_string(o.space.base.utility.proximity)
+  s << "\nbase " << describe(o.space.base) << " exact " << number_17g(o.space.base.utility.weights.proximity) << " "
+    << number_17g(o.space.base.utility.weights.priority) << " " << number_17g(o.space.base.utility.weights.suitability) << " "
+    << number_17g(o.space.base.utility.weights.rarity) << " proximity " << to_string(o.space.base.utility.proximity)
     << "\nfree";
   for (std::size_t i = 0; i < o.space.free.size(); ++i) {
     if (o.space.free[i]) s << " " << to_string(static_cast<TunedParam>(i));
   }
-  s << "\nfloor " << exact(o.space.weight_floor) << " m " << exact(o.space.m_bounds.lo) << ":"
-    << exact(o.space.m_bounds.hi) << " s " << exact(o.space.s_bounds.lo) << ":" << exact(o.space.s_bounds.hi)
-    << " d_max " << exact(o.space.d_max_bounds.lo) << ":" << exact(o.space.d_max_bounds.hi) << " cnp "
-    << exact(o.space.cnp_period_bounds.lo) << ":" << exact(o.space.cnp_period_bounds.hi) << " simplex "
+  s << "\nfloor " << number_17g(o.space.weight_floor) << " m " << number_17g(o.space.m_bounds.lo) << ":"
+    << number_17g(o.space.m_bounds.hi) << " s " << number_17g(o.space.s_bounds.lo) << ":" << number_17g(o.space.s_bounds.hi)
+    << " d_max " << number_17g(o.space.d_max_bounds.lo) << ":" << number_17g(o.space.d_max_bounds.hi) << " cnp "
+    << number_17g(o.space.cnp_period_bounds.lo) << ":" << number_17g(o.space.cnp_period_bounds.hi) << " simplex "
     << (o.space.encoding == SimplexEncoding::StickBreaking ? "stick" : "equality") << "\nbootstrap " << o.bootstrap
     << "\n" << o.settings_text << "\n";
   return s.str();
@@ -306,11 +298,11 @@ class EvaluationLog {
                          const TunedSetting& t) {
     std::string k = std::to_string(index) + "," + phase + "," + label;
     // references have no search variables: empty fields
-    for (std::size_t i = 0; i < nvars; ++i) k += "," + (i < x.size() ? exact(x[i]) : std::string());
+    for (std::size_t i = 0; i < nvars; ++i) k += "," + (i < x.size() ? number_17g(x[i]) : std::string());
     const UtilityParams& u = t.utility;
     for (double v : {u.weights.proximity, u.weights.priority, u.weights.suitability, u.weights.rarity, u.sigmoid_m,
                      u.sigmoid_s, u.d_max}) {
-      k += "," + exact(v);
+      k += "," + number_17g(v);
     }
     return k + "," + std::to_string(t.cnp_period);
   }
@@ -330,7 +322,7 @@ class EvaluationLog {
   void append(const std::string& k, double objective, int undefined, double seconds) {
     char sec[32];
     std::snprintf(sec, sizeof sec, "%.3f", seconds);
-    log_.append(k + "," + exact(objective) + "," + std::to_string(undefined) + "," + sec);
+    log_.append(k + "," + number_17g(objective) + "," + std::to_string(undefined) + "," + sec);
     rows_.push_back({k, objective, undefined});
   }
 
@@ -467,18 +459,13 @@ TuneReport run_tuning(const TuneOptions& o, PoolEvaluator& evaluator) {
   o.validate();
   const auto t_start = Clock::now();
   namespace fs = std::filesystem;
-  std::error_code ec;
-  fs::create_directories(o.out_dir, ec);
-  if (ec) throw Error(o.out_dir + ": cannot create the folder: " + ec.message());
+  make_output_folder(o.out_dir);
 
   // the command's fingerprint: a folder holds one command's run
   const std::string fp_text = fingerprint_text(o);
   const std::string fp_path = (fs::path(o.out_dir) / "fingerprint.txt").string();
   if (fs::exists(fp_path)) {
-    std::ifstream in(fp_path, std::ios::binary);
-    std::stringstream b;
-    b << in.rdbuf();
-    if (b.str() != fp_text) {
+    if (read_file_text(fp_path) != fp_text) {
       throw Error(o.out_dir + " holds a tuning run of a different command (see its fingerprint.txt); use a fresh --out");
     }
   } else {
