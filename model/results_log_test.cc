@@ -4,13 +4,12 @@
 #include <unistd.h>
 
 #include <filesystem>
-#include <fstream>
 #include <set>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "model/error.h"
+#include "model/file_io.h"
 
 namespace dta {
 namespace {
@@ -27,17 +26,8 @@ struct TempFile {
   ~TempFile() { fs::remove(path); }
 };
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void spit(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary);
-  out << text;
-}
+std::string slurp(const fs::path& p) { return dta::read_file_text(p.string()); }
+void spit(const fs::path& p, const std::string& text) { dta::write_file_atomically(p.string(), text, false); }
 
 std::string mismatch(std::string_view first) { return "another log: " + std::string(first); }
 
@@ -117,6 +107,21 @@ TEST(ResultsLog, DropsDuplicatesAndCorruptLinesOrCutsThere) {
   // an intact log is left as it is
   EXPECT_EQ((std::vector<std::string>{"a,1", "b,2"}), open_keyed(f.path, ResultsLog::BadLine::CutHere, &dropped));
   EXPECT_EQ(0u, dropped);
+}
+
+// a log that is there but cannot be read is an error naming it, never a new log written over it
+TEST(ResultsLog, AnUnreadableLogIsAnErrorNotANewLog) {
+  TempFile f;
+  fs::create_directories(f.path / "inside");
+  try {
+    ResultsLog log(f.path.string(), "#header", ResultsLog::BadLine::Drop, [](std::string_view, int) { return true; },
+                   mismatch);
+    ADD_FAILURE() << "no error";
+  } catch (const dta::Error& e) {
+    EXPECT_EQ(f.path.string() + ": cannot read: is a folder, not a file", std::string(e.what()));
+  }
+  EXPECT_TRUE(fs::exists(f.path / "inside"));
+  fs::remove_all(f.path);
 }
 
 TEST(ResultsLog, RefusesALogOfAnotherHeader) {

@@ -147,6 +147,25 @@ TEST(ScenarioCheck, TheStudysRarityConfigNeedsNormalisation) {
             r.err);
 }
 
+// the horizon that commands are noted against: the configuration's AppMaxCycles, from a file
+// or from standard input alike (one read gives both the area and the horizon), and --max-cycles
+// over it
+TEST(ScenarioCheck, NotesCommandsPastTheConfiguredHorizon) {
+  const std::string basic = kVerification + "basic.txt";
+  const std::string dir = dta::testing::temp_dir();
+  dta::testing::write_file(dir + "/short.cfg", "AppMaxCycles = 1\n");
+  const std::string note = "commands are at or past the horizon of 1 cycles";
+  auto r = run_dta({"scenario", "check", "--config", dir + "/short.cfg", basic});
+  EXPECT_EQ(0, r.exit_code);
+  EXPECT_NE(std::string::npos, r.err.find(note)) << r.err;
+  r = run_dta({"scenario", "check", "--config", "-", basic}, "AppMaxCycles = 1\n");
+  EXPECT_EQ(0, r.exit_code);
+  EXPECT_NE(std::string::npos, r.err.find(note)) << r.err;
+  r = run_dta({"scenario", "check", "--config", "-", "--max-cycles", "100000", basic}, "AppMaxCycles = 1\n");
+  EXPECT_EQ(0, r.exit_code);
+  EXPECT_EQ("", r.err);
+}
+
 TEST(ScenarioCheck, NeedsAtLeastOneFile) {
   auto r = run_dta({"scenario", "check"});
   EXPECT_NE(0, r.exit_code);
