@@ -51,3 +51,33 @@ add_test(NAME doc_references
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_references.py ${PROJECT_SOURCE_DIR})
 add_test(NAME doc_references_self_test
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_references.py ${PROJECT_SOURCE_DIR} --self-test)
+
+# the irace example (examples/irace/) end to end: irace tunes with the shipped scenario in a
+# folder of the build tree, the target runner passes dta's exit status and messages on, and
+# nothing is written into the source tree. Needs irace (Debian: r-cran-irace, which
+# scripts/install-deps.sh installs). Debian keeps the irace launcher in the R package's bin/
+# folder, off the PATH, so when it is not on the PATH R is asked where the package is.
+find_program(DTA_IRACE_ON_PATH irace)
+set(dta_irace "${DTA_IRACE_ON_PATH}")
+if(NOT DTA_IRACE_ON_PATH)
+  set(dta_irace "")
+  find_program(DTA_RSCRIPT Rscript)
+  if(DTA_RSCRIPT)
+    execute_process(
+      COMMAND ${DTA_RSCRIPT} -e "cat(system.file('bin', 'irace', package = 'irace'))"
+      OUTPUT_VARIABLE dta_irace_found RESULT_VARIABLE dta_rscript_status ERROR_QUIET)
+    if(dta_rscript_status EQUAL 0 AND dta_irace_found AND EXISTS "${dta_irace_found}")
+      set(dta_irace "${dta_irace_found}")
+    endif()
+  endif()
+endif()
+if(dta_irace)
+  message(STATUS "irace: ${dta_irace} (the irace_example test runs it)")
+  add_test(NAME irace_example
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/harness/irace_example.sh $<TARGET_FILE:dta> ${dta_irace}
+            ${PROJECT_SOURCE_DIR}/examples/irace ${CMAKE_CURRENT_BINARY_DIR}/irace_example)
+  set_tests_properties(irace_example PROPERTIES TIMEOUT 300)
+else()
+  message(STATUS "irace not found (neither on the PATH nor as R's irace package): the irace_example "
+                 "test is skipped; install r-cran-irace to run it")
+endif()
