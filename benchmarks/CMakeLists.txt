@@ -19,7 +19,7 @@ if(DTA_BUILD_BENCHMARKS)
 endif()
 
 if(DTA_BUILD_TESTS)
-  dta_add_test(benchmarks_test SOURCES suites_test.cc LIBS dta_benchmarks)
+  dta_add_test(benchmarks_test SOURCES suites_test.cc LIBS dta_benchmarks nlohmann_json::nlohmann_json)
   dta_add_test(harness_test SOURCES harness_test.cc LIBS dta_benchmarks nlohmann_json::nlohmann_json
     LABELS threaded)  # the harness on 2 threads
 endif()

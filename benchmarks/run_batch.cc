@@ -54,8 +54,8 @@ std::string csv_quote(const std::string& s) {
 std::string csv_row(const std::string& scenario, AllocatorKind k, std::uint64_t seed, const Metrics& m) {
   std::string row = csv_quote(scenario) + "," + std::string(to_string(k)) + "," + std::to_string(seed) + "," +
                     std::to_string(m.tasks_total) + "," + std::to_string(m.tasks_completed) + "," +
-                    number_12g(m.pct_complete) + "," + number_or_empty(m.reactivity) + "," + number_or_empty(m.distance_per_task) + "," +
-                    number_or_empty(m.fleet_distance_per_task) + "," + number_or_empty(m.utility_achieved) + "," + number_12g(m.fairness) + "," +
+                    number_or_empty(m.pct_complete) + "," + number_or_empty(m.reactivity) + "," + number_or_empty(m.distance_per_task) + "," +
+                    number_or_empty(m.fleet_distance_per_task) + "," + number_or_empty(m.utility_achieved) + "," + number_or_empty(m.fairness) + "," +
                     std::to_string(m.messages) + "," + std::to_string(m.messages_dropped) + "," +
                     std::to_string(m.cycles_run);
   for (std::int64_t c : m.messages_by_type) row += "," + std::to_string(c);
@@ -76,12 +76,12 @@ nlohmann::json run_json(const std::string& scenario, AllocatorKind k, std::uint6
   j["seed"] = seed;
   j["tasks_total"] = m.tasks_total;
   j["tasks_completed"] = m.tasks_completed;
-  j["pct_complete"] = m.pct_complete;
+  j["pct_complete"] = opt_json(m.pct_complete);
   j["reactivity"] = opt_json(m.reactivity);
   j["distance_per_task"] = opt_json(m.distance_per_task);
   j["fleet_distance_per_task"] = opt_json(m.fleet_distance_per_task);
   j["utility_achieved"] = opt_json(m.utility_achieved);
-  j["fairness"] = m.fairness;
+  j["fairness"] = opt_json(m.fairness);
   j["messages"] = m.messages;
   j["messages_dropped"] = m.messages_dropped;
   j["messages_out_of_range"] = m.messages_out_of_range;

@@ -2,10 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
 #include <set>
 
+#include "benchmarks/bench_results.h"
 #include "model/error.h"
 #include "sim/allocator_registry.h"
+#include "sim/scenario_builder.h"
 
 namespace dta {
 namespace {
@@ -108,6 +111,64 @@ TEST(Suites, TheRunnerGivesOneValuePerColumnAndMatchesTheSimulator) {
     EXPECT_EQ(direct.metrics.pct_complete, values[1]);
     EXPECT_EQ(static_cast<double>(direct.metrics.messages), values[5]);
   }
+}
+
+// a run on a scenario without tasks has no % complete and no fairness (0/0, docs/model.md#metrics):
+// runs.csv leaves the cells empty and the aggregates count the run as undefined, so the means are
+// those of the other run alone (they were (100 + 50) / 2 and (1 + 0.5) / 2 when an empty scenario
+// counted as 100% complete and fair)
+TEST(Suites, ARunWithoutTasksIsUndefinedInTheAggregates) {
+  const CapabilitySet bomb{Capability::Bomb};
+  ScenarioBuilder empty;
+  empty.robot(0.0, {100, 100}, bomb, 1.0);
+  // one task done, one of the same priority that nobody can do: 50% and fairness 1/2
+  ScenarioBuilder half;
+  half.robot(0.0, {100, 100}, bomb, 1.0);
+  half.task(2.0, {130, 100}, 1, bomb);
+  half.task(2.0, {160, 100}, 1, {Capability::Chemical});
+  const std::vector<Scenario> scenarios = {empty.build(), half.build()};
+
+  BenchMeta meta;
+  meta.suite = "unit";
+  meta.families = {{"f", "F"}};
+  meta.variants = {"uf"};
+  meta.metrics = run_metric_columns();
+  meta.scenarios = scenarios.size();
+  auto col = [&](const std::string& name) {
+    for (std::size_t i = 0; i < meta.metrics.size(); ++i) {
+      if (meta.metrics[i].name == name) return i;
+    }
+    ADD_FAILURE() << "no column " << name;
+    return std::size_t{0};
+  };
+  const std::size_t pct = col("pct_complete"), fair = col("fairness");
+  std::vector<RunRow> rows;
+  for (std::size_t i = 0; i < scenarios.size(); ++i) {
+    const RunResult r = run(scenarios[i], data(), AllocatorKind::Utility, SimOptions{}, 1);
+    rows.push_back({i, 0, r.metrics.tasks_total, 1, 0, 1, 0, run_metric_values(r)});
+  }
+  EXPECT_FALSE(rows[0].values[pct]);
+  EXPECT_FALSE(rows[0].values[fair]);
+  ASSERT_TRUE(rows[1].values[pct]);
+  ASSERT_TRUE(rows[1].values[fair]);
+  EXPECT_DOUBLE_EQ(50.0, *rows[1].values[pct]);
+  EXPECT_DOUBLE_EQ(0.5, *rows[1].values[fair]);
+  // the empty cells read back as undefined
+  EXPECT_EQ(rows[0], parse_row(meta, format_row(meta, rows[0]), "row"));
+
+  const BenchOutputs out = make_outputs(meta, rows, Shard{});
+  const nlohmann::json agg = nlohmann::json::parse(out.aggregates_json);
+  for (const char* name : {"pct_complete", "fairness"}) {
+    SCOPED_TRACE(name);
+    const nlohmann::json& m = agg.at("overall").at(0).at("metrics").at(name);
+    EXPECT_EQ(1, m.at("count"));
+    EXPECT_EQ(1, m.at("undefined"));
+    EXPECT_DOUBLE_EQ(std::string(name) == "fairness" ? 0.5 : 50.0, m.at("mean").get<double>());
+  }
+  // the family table: 50.0 % complete, fairness 0.500, from the one run that has them
+  EXPECT_NE(out.tables_md.find("| uf | "), std::string::npos) << out.tables_md;
+  EXPECT_NE(out.tables_md.find(" 50.0 |"), std::string::npos) << out.tables_md;
+  EXPECT_NE(out.tables_md.find(" 0.500 |"), std::string::npos) << out.tables_md;
 }
 
 // every allocator by name on the comparison's grid; the baselines' options are in the fingerprint

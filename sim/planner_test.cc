@@ -97,7 +97,7 @@ TEST(Planner, GreedyHandWorked) {
   EXPECT_EQ(count(r.metrics, MessageType::Unassign), 1);
   EXPECT_EQ(count(r.metrics, MessageType::TaskCompleted), 2);
   EXPECT_EQ(r.metrics.messages, 3 + 1 + 2);
-  EXPECT_DOUBLE_EQ(r.metrics.pct_complete, 100.0 * 2 / 3);
+  EXPECT_DOUBLE_EQ(*r.metrics.pct_complete, 100.0 * 2 / 3);
   EXPECT_DOUBLE_EQ(*r.metrics.reactivity, ((0 - 0) + (11 - 0)) / 2.0);
 }
 

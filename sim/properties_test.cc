@@ -231,8 +231,9 @@ TEST(SimProperties, GoldenHashAcrossRepeatsAndThreads) {
   EXPECT_EQ(one, hashes(set, 2));
   testing::Fnv all;
   for (std::uint64_t h : one) all.u64(h);
-  // pinned: a change of behaviour anywhere in a run changes this number
-  EXPECT_EQ(all.value(), 0x5ddd2a5b111bb231ULL) << std::hex << "golden hash 0x" << all.value();
+  // pinned: a change of behaviour anywhere in a run changes this number (the set's first
+  // scenario has no task: its % complete and fairness are hashed as undefined)
+  EXPECT_EQ(all.value(), 0x7ad445658eaa9be9ULL) << std::hex << "golden hash 0x" << all.value();
 }
 
 // each delivery is dropped with the given probability, from the run's own stream

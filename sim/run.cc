@@ -45,7 +45,8 @@ RunResult Simulation::result() const {
     sum_util += (1.0 / static_cast<double>(t.priority)) / std::max(t.distance, 1.0);
   }
   m.tasks_completed = completed;
-  m.pct_complete = m.tasks_total == 0 ? 100.0 : 100.0 * completed / m.tasks_total;
+  // with no task both pct_complete and fairness are 0/0: left undefined (docs/model.md#metrics)
+  if (m.tasks_total > 0) m.pct_complete = 100.0 * completed / m.tasks_total;
   if (completed > 0) {
     const double n = completed;
     m.reactivity = sum_react / n;
@@ -77,7 +78,8 @@ RunResult Simulation::result() const {
     }
     if (inverted) inverted_value += value;
   }
-  m.fairness = total_value > 0.0 ? (completed_value - inverted_value) / total_value : 1.0;
+  // every task has a positive value 1/p, so total_value is 0 only with no task
+  if (m.tasks_total > 0) m.fairness = (completed_value - inverted_value) / total_value;
   return out;
 }
 

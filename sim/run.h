@@ -89,14 +89,15 @@ struct RobotRecord {
   bool failed = false;
 };
 
-// docs/model.md#metrics; per-task metrics are nullopt when no task was completed
+// docs/model.md#metrics; per-task metrics are nullopt when no task was completed, pct_complete
+// and fairness when the scenario has no task (0/0: neither 100% nor fair, just undefined)
 struct Metrics {
   std::optional<double> reactivity;               // mean of start - appear_time (cycles)
   std::optional<double> distance_per_task;        // mean of TaskRecord::distance
   std::optional<double> fleet_distance_per_task;  // total distance of all robots / completed
   std::optional<double> utility_achieved;         // mean of (1/p) / max(distance, 1)
-  double pct_complete = 0.0;                      // 100 * completed / tasks (100 with no tasks)
-  double fairness = 0.0;                          // the decision of docs/model.md#fairness, in [0, 1] (1 with no tasks)
+  std::optional<double> pct_complete;             // 100 * completed / tasks
+  std::optional<double> fairness;                 // the decision of docs/model.md#fairness, in [0, 1]
   std::int64_t messages = 0;                      // deliveries (docs/model.md#messages), dropped ones included
   std::array<std::int64_t, kMessageTypeCount> messages_by_type{};  // indexed by MessageType
   std::int64_t messages_dropped = 0;              // deliveries lost to the loss model

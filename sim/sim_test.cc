@@ -44,8 +44,8 @@ TEST(SimBroadcast, OneRobotOneTaskCompletesAtAppearPlusDistance) {
     EXPECT_DOUBLE_EQ(*r.metrics.distance_per_task, 30.0);
     EXPECT_DOUBLE_EQ(*r.metrics.fleet_distance_per_task, 30.0 / 1);
     EXPECT_DOUBLE_EQ(*r.metrics.utility_achieved, (1.0 / 1) / 30.0);
-    EXPECT_DOUBLE_EQ(r.metrics.pct_complete, 100.0 * 1 / 1);
-    EXPECT_DOUBLE_EQ(r.metrics.fairness, (1.0 - 0.0) / 1.0);
+    EXPECT_DOUBLE_EQ(*r.metrics.pct_complete, 100.0 * 1 / 1);
+    EXPECT_DOUBLE_EQ(*r.metrics.fairness, (1.0 - 0.0) / 1.0);
     EXPECT_EQ(r.metrics.cycles_run, 32 + 1);
     // the announcement to the one robot, the completion to the broadcaster (no other robot);
     // KS also the oracle's list
@@ -140,7 +140,7 @@ TEST(SimEnergy, EachAllocatorAgainstAnOutOfEnergyTask) {
   EXPECT_FALSE(uf.metrics.distance_per_task);
   EXPECT_FALSE(uf.metrics.fleet_distance_per_task);
   EXPECT_FALSE(uf.metrics.utility_achieved);
-  EXPECT_DOUBLE_EQ(uf.metrics.pct_complete, 0.0);
+  EXPECT_DOUBLE_EQ(*uf.metrics.pct_complete, 0.0);
 
   const RunResult rs = run(s, data(), AllocatorKind::Random, o, 1);
   EXPECT_EQ(rs.metrics.tasks_completed, 0);
@@ -173,20 +173,49 @@ TEST(SimMetrics, FairnessCountsInvertedTasks) {
   b.task(0.0, {300, 100}, 1, kBomb);
   const RunResult r = run(b.build(), data(), AllocatorKind::Utility, SimOptions{}, 1);
   ASSERT_EQ(r.metrics.tasks_completed, 2);
-  EXPECT_DOUBLE_EQ(r.metrics.fairness, ((1.0 / 2 + 1.0) - 1.0 / 2) / (1.0 + 1.0 / 2 + 1.0));
-  EXPECT_DOUBLE_EQ(r.metrics.pct_complete, 100.0 * 2 / 3);
+  EXPECT_DOUBLE_EQ(*r.metrics.fairness, ((1.0 / 2 + 1.0) - 1.0 / 2) / (1.0 + 1.0 / 2 + 1.0));
+  EXPECT_DOUBLE_EQ(*r.metrics.pct_complete, 100.0 * 2 / 3);
 }
 
-TEST(SimMetrics, NoTasks) {
+// with no task, % complete and fairness are 0/0: undefined, as the per-task metrics are (not
+// 100% and fair, which would rank an empty scenario above every real one)
+TEST(SimMetrics, NoTasksLeavesEveryRatioUndefined) {
   ScenarioBuilder b;
   b.robot(0.0, {100, 100}, kBomb, 1.0);
-  const RunResult r = run(b.build(), data(), AllocatorKind::Utility, SimOptions{}, 1);
-  EXPECT_DOUBLE_EQ(r.metrics.pct_complete, 100.0);
-  EXPECT_DOUBLE_EQ(r.metrics.fairness, 1.0);
-  EXPECT_FALSE(r.metrics.reactivity);
+  const Scenario s = b.build();
+  for (AllocatorKind k :
+       {AllocatorKind::Utility, AllocatorKind::Random, AllocatorKind::ContractNet, AllocatorKind::Knapsack}) {
+    SCOPED_TRACE(std::string(to_string(k)));
+    const RunResult r = run(s, data(), k, SimOptions{}, 1);
+    EXPECT_EQ(r.metrics.tasks_total, 0);
+    EXPECT_EQ(r.metrics.tasks_completed, 0);
+    EXPECT_FALSE(r.metrics.pct_complete) << *r.metrics.pct_complete;
+    EXPECT_FALSE(r.metrics.fairness) << *r.metrics.fairness;
+    EXPECT_FALSE(r.metrics.reactivity);
+    EXPECT_FALSE(r.metrics.distance_per_task);
+    EXPECT_FALSE(r.metrics.fleet_distance_per_task);
+    EXPECT_FALSE(r.metrics.utility_achieved);
+  }
+  const RunResult r = run(s, data(), AllocatorKind::Utility, SimOptions{}, 1);
   EXPECT_EQ(r.metrics.messages, 0);
   EXPECT_EQ(r.metrics.cycles_run, 0 + 1);  // the entry at cycle 0 was the last thing that happened
   EXPECT_LT(r.cycles_simulated, SimOptions{}.max_cycles);
+}
+
+// a task that never appears (after the horizon) is still a task of the scenario: 0% complete and
+// fairness 0, both defined
+TEST(SimMetrics, TaskAfterTheHorizonIsDefinedAndNotComplete) {
+  ScenarioBuilder b;
+  b.robot(0.0, {100, 100}, kBomb, 1.0);
+  b.task(50.0, {110, 100}, 1, kBomb);
+  SimOptions o;
+  o.max_cycles = 10;
+  const RunResult r = run(b.build(), data(), AllocatorKind::Utility, o, 1);
+  EXPECT_FALSE(r.tasks[0].appear_cycle);
+  ASSERT_TRUE(r.metrics.pct_complete);
+  EXPECT_DOUBLE_EQ(*r.metrics.pct_complete, 0.0);
+  ASSERT_TRUE(r.metrics.fairness);
+  EXPECT_DOUBLE_EQ(*r.metrics.fairness, 0.0);
 }
 
 // ---------------------------------------------------------------------------------------------

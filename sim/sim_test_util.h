@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <bit>
 #include <cstring>
+#include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -182,8 +184,10 @@ inline std::uint64_t hash_run(const RunResult& r, const std::vector<TraceEvent>&
   h.opt(m.distance_per_task);
   h.opt(m.fleet_distance_per_task);
   h.opt(m.utility_achieved);
-  h.f64(m.pct_complete);
-  h.f64(m.fairness);
+  // a defined value by its bits as when these were plain doubles (so the pinned hashes of runs
+  // with tasks stay), an undefined one (no task) as a NaN, which no defined value is
+  h.f64(m.pct_complete.value_or(std::numeric_limits<double>::quiet_NaN()));
+  h.f64(m.fairness.value_or(std::numeric_limits<double>::quiet_NaN()));
   h.i64(m.messages);
   // the study's thirteen types always; later types (the baselines') only when used, so the
   // hashes of the study's allocators stay as they were pinned

@@ -200,13 +200,18 @@ void run_eval_study(const EvalStudyArgs& a, const std::string& data_dir, std::os
     return std::string(buf);
   };
   out << "setting " << describe(t) << "\n";
-  out << "pct_complete " << exact(m.pct_complete) << "\nfairness " << exact(m.fairness) << "\ncommunications "
-      << static_cast<long long>(m.messages) << "\n";
+  // an undefined metric (docs/model.md#metrics) has no line
+  if (m.pct_complete) out << "pct_complete " << exact(*m.pct_complete) << "\n";
+  if (m.fairness) out << "fairness " << exact(*m.fairness) << "\n";
+  out << "communications " << static_cast<long long>(m.messages) << "\n";
   if (m.utility_achieved) out << "utility_achieved " << exact(*m.utility_achieved) << "\n";
   if (m.distance_per_task) out << "distance_per_task " << exact(*m.distance_per_task) << "\n";
   if (m.reactivity) out << "reactivity " << exact(*m.reactivity) << "\n";
   // irace minimises: -J for a maximised objective; an undefined objective is a large cost
-  if (!j) err << "dta eval: the objective is undefined for this run (no task completed)\n";
+  if (!j) {
+    err << "dta eval: the objective is undefined for this run ("
+        << (m.tasks_total == 0 ? "the scenario has no tasks" : "no task completed") << "); the cost is 1e12\n";
+  }
   const double cost = j ? (objective.maximize() ? -*j : *j) : 1e12;
   out << exact(cost) << "\n";
 }

@@ -25,9 +25,9 @@ namespace dta {
 
 const std::vector<NamedValue<TuneMetric>>& tune_metrics() {
   static const std::vector<NamedValue<TuneMetric>> table = {
-      {TuneMetric::PctComplete, {"pct_complete"}, "% tasks complete (maximised)"},
+      {TuneMetric::PctComplete, {"pct_complete"}, "% tasks complete (maximised; undefined with no tasks)"},
       {TuneMetric::UtilityAchieved, {"utility_achieved"}, "mean (1/p)/max(dist,1) over completed tasks; 0 if none (maximised)"},
-      {TuneMetric::Fairness, {"fairness"}, "fairness in [0,1], docs/model.md#fairness (maximised)"},
+      {TuneMetric::Fairness, {"fairness"}, "fairness in [0,1], docs/model.md#fairness (maximised; undefined with no tasks)"},
       {TuneMetric::DistancePerTask, {"distance_per_task"}, "distance per completed task (minimised; undefined if none)"},
       {TuneMetric::Communications, {"communications"}, "total message deliveries (minimised)"},
       {TuneMetric::Reactivity, {"reactivity"}, "mean cycles from appearance to start (minimised; undefined if none)"},

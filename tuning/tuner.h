@@ -35,9 +35,9 @@ namespace dta {
 
 // the metrics of docs/model.md#metrics a tuning run can optimise
 enum class TuneMetric : std::uint8_t {
-  PctComplete,      // pct_complete: % tasks complete, maximised
+  PctComplete,      // pct_complete: % tasks complete, maximised; undefined with no tasks
   UtilityAchieved,  // utility_achieved: mean (1/p)/max(dist,1), maximised; 0 with no task completed
-  Fairness,         // fairness, maximised
+  Fairness,         // fairness, maximised; undefined with no tasks
   DistancePerTask,  // distance_per_task, minimised; undefined with no task completed
   Communications,   // communications: total deliveries, minimised
   Reactivity,       // reactivity (cycles), minimised; undefined with no task completed
@@ -56,7 +56,7 @@ struct ObjectiveSpec {
   };
   std::vector<Term> terms = {{TuneMetric::PctComplete, 1.0}};
   bool maximize() const;
-  // J of one run; nullopt when a term is undefined for it (no completed task)
+  // J of one run; nullopt when a term is undefined for it (no completed task, or no task at all)
   std::optional<double> score(const Metrics& m) const;
   std::string text() const;  // "pct_complete" or "pct_complete:1,communications:0.001"
   void validate() const;

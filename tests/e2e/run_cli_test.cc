@@ -1,6 +1,7 @@
 // `dta run`, `dta verify`, `dta utility` end to end on real files.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -105,6 +106,64 @@ TEST(RunCli, FlagsAndConfigFile) {
   const auto f = run_dta({"run", "--config", cfg, "--allocator", "uf", "--max-cycles", "10000"});
   ASSERT_EQ(f.exit_code, 0) << f.err;
   EXPECT_NE(lines(f.out)[1].find(",uf,1,2,2,100,"), std::string::npos);
+}
+
+std::vector<std::string> fields(const std::string& row) {
+  std::vector<std::string> out;
+  std::string f;
+  std::istringstream in(row);
+  while (std::getline(in, f, ',')) out.push_back(f);
+  if (!row.empty() && row.back() == ',') out.emplace_back();
+  return out;
+}
+
+// robots but no task: % complete and fairness are 0/0, so undefined like the per-task metrics (an
+// empty CSV cell, JSON null), not 100 and 1; a scenario with tasks beside it keeps its values
+TEST(RunCli, NoTasksLeavesCompletionAndFairnessUndefined) {
+  const std::string dir = temp_dir();
+  const std::string empty = dir + "/no_tasks.txt";
+  write_file(empty,
+             "# two robots and no task\n"
+             "1.0: UAV<0> enters at pt<100.0, 100.0> heading<0.0> with speed<1.0> and capability<BOMB> and rank<0>.\n"
+             "3.0: UAV<1> enters at pt<200.0, 100.0> heading<0.0> with speed<1.0> and capability<BOMB> and rank<0>.\n");
+  const auto r = run_dta({"run", empty, verification("basic"), "--allocator", "all"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = lines(r.out);
+  ASSERT_EQ(rows.size(), 1u + 2 * 4);
+  const auto header = fields(rows[0]);
+  auto col = [&](const std::string& name) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    EXPECT_NE(it, header.end()) << name;
+    return static_cast<std::size_t>(it - header.begin());
+  };
+  const std::size_t total = col("tasks_total"), pct = col("pct_complete"), fair = col("fairness"),
+                    react = col("reactivity");
+  for (std::size_t i = 1; i <= 4; ++i) {
+    const auto f = fields(rows[i]);
+    ASSERT_EQ(f.size(), header.size()) << rows[i];
+    EXPECT_EQ(f[total], "0") << rows[i];
+    EXPECT_EQ(f[pct], "") << rows[i];
+    EXPECT_EQ(f[fair], "") << rows[i];
+    EXPECT_EQ(f[react], "") << rows[i];
+  }
+  for (std::size_t i = 5; i <= 8; ++i) {
+    const auto f = fields(rows[i]);
+    ASSERT_EQ(f.size(), header.size()) << rows[i];
+    EXPECT_EQ(f[pct], "100") << rows[i];
+    EXPECT_EQ(f[fair], "1") << rows[i];
+  }
+
+  const std::string out = dir + "/r.json";
+  const auto j = run_dta({"run", empty, verification("basic"), "--allocator", "uf", "--format", "json", "--out", out});
+  ASSERT_EQ(j.exit_code, 0) << j.err;
+  const nlohmann::json runs = nlohmann::json::parse(read_file(out));
+  ASSERT_EQ(runs.size(), 2u);
+  EXPECT_EQ(runs[0]["tasks_total"], 0);
+  EXPECT_TRUE(runs[0].at("pct_complete").is_null()) << runs[0]["pct_complete"];
+  EXPECT_TRUE(runs[0].at("fairness").is_null()) << runs[0]["fairness"];
+  EXPECT_TRUE(runs[0].at("reactivity").is_null());
+  EXPECT_EQ(runs[1]["pct_complete"], 100.0);
+  EXPECT_EQ(runs[1]["fairness"], 1.0);
 }
 
 TEST(RunCli, BadInputIsAClearError) {

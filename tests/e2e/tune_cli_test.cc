@@ -19,6 +19,7 @@ using dta::testing::read_file;
 using dta::testing::run_dta;
 using dta::testing::run_dta_with_env;
 using dta::testing::temp_dir;
+using dta::testing::write_file;
 
 std::string last_line(const std::string& text) {
   std::string t = text;
@@ -76,6 +77,29 @@ TEST(EvalCli, PrintsTheCostLastInTargetRunnerForm) {
   const auto comm = run_dta({"eval", "--tasks", "5", "--robots", "2", "--objective", "communications"});
   ASSERT_EQ(0, comm.exit_code) << comm.err;
   EXPECT_GT(std::stod(last_line(comm.out)), 0.0);
+}
+
+// a scenario with robots and no task: % complete (the default objective) and fairness are
+// undefined, so there is no cost to report: the documented 1e12 with a note naming the reason,
+// never the -100 of "everything done"; a metric still defined there (communications) is scored
+TEST(EvalCli, AScenarioWithoutTasksHasAnUndefinedObjective) {
+  const std::string file = temp_dir() + "/no_tasks.txt";
+  write_file(file, "1.0: UAV<0> enters at pt<100.0, 100.0> heading<0.0> with speed<1.0> and capability<BOMB> and rank<0>.\n");
+  for (const char* objective : {"pct_complete", "fairness", "pct_complete:1,communications:0.01"}) {
+    SCOPED_TRACE(objective);
+    const auto r = run_dta({"eval", "--scenario", file, "--objective", objective});
+    ASSERT_EQ(0, r.exit_code) << r.err;
+    EXPECT_EQ(1e12, std::stod(last_line(r.out)));
+    EXPECT_NE(std::string::npos, r.err.find("the objective is undefined for this run (the scenario has no tasks)")) << r.err;
+    // undefined metrics get no line, as distance_per_task and reactivity do not
+    EXPECT_EQ(std::string::npos, r.out.find("pct_complete ")) << r.out;
+    EXPECT_EQ(std::string::npos, r.out.find("fairness ")) << r.out;
+    EXPECT_NE(std::string::npos, r.out.find("\ncommunications 0\n")) << r.out;
+  }
+  const auto comm = run_dta({"eval", "--scenario", file, "--objective", "communications"});
+  ASSERT_EQ(0, comm.exit_code) << comm.err;
+  EXPECT_EQ(0.0, std::stod(last_line(comm.out)));
+  EXPECT_TRUE(comm.err.empty()) << comm.err;
 }
 
 TEST(EvalCli, BadInputIsAClearError) {
