@@ -82,7 +82,7 @@ struct VerifyFlags {
 
 struct UtilityFlags {
   std::string scenario;
-  int robot = 0;
+  std::int64_t robot = 0;
   int time = 0;
   std::string allocator = "uf";
   std::uint64_t seed = 1;
@@ -127,7 +127,7 @@ void add_run_commands(CLI::App& root, const GlobalOptions& global) {
     auto f = std::make_shared<UtilityFlags>();
     CLI::App* cmd = root.add_subcommand("utility", "a robot's utility table at one cycle: every term, eligibility, target");
     cmd->add_option("--scenario", f->scenario, "scenario file")->required()->check(CLI::ExistingFile);
-    cmd->add_option("--robot", f->robot, "robot id (UAV<n>)")->required();
+    cmd->add_option("--robot", f->robot, "robot id as the scenario writes it (n of UAV<n>)")->required();
     cmd->add_option("--time", f->time, "cycle: the table is the robot's decision in that cycle")->required();
     cmd->add_option("--allocator", f->allocator, "whose run to replay up to that cycle (default uf):" + allocators_help());
     cmd->add_option("--seed", f->seed, "run seed")->default_val(1);

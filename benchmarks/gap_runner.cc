@@ -93,18 +93,21 @@ std::string format_oracle_plan(OracleKind kind, const OracleResult& r, const Sce
     out << "{\"oracle\": \"" << to_string(kind) << "\", \"profit\": \"" << to_string(profit)
         << "\", \"objective\": " << r.objective << ", \"status\": \"" << status << "\"";
     if (r.upper_bound) out << ", \"upper_bound\": " << *r.upper_bound;
-    out << ", \"nodes\": " << r.nodes << ", \"plan\": [";
+    // plan[j] is the list of robots[j]; robots and tasks by their file ids
+    out << ", \"nodes\": " << r.nodes << ", \"robots\": [";
+    for (std::size_t j = 0; j < s.robots().size(); ++j) out << (j ? ", " : "") << s.robots()[j].label;
+    out << "], \"plan\": [";
     for (std::size_t j = 0; j < r.plan.robots.size(); ++j) {
       out << (j ? ", " : "") << "[";
-      for (std::size_t k = 0; k < r.plan.robots[j].size(); ++k) out << (k ? ", " : "") << r.plan.robots[j][k].value;
+      for (std::size_t k = 0; k < r.plan.robots[j].size(); ++k) out << (k ? ", " : "") << s.task(r.plan.robots[j][k]).label;
       out << "]";
     }
     out << "]}\n";
     return out.str();
   }
   for (std::size_t j = 0; j < r.plan.robots.size(); ++j) {
-    out << "UAV<" << j << ">:";
-    for (TaskId t : r.plan.robots[j]) out << " T<" << t.value << ">";
+    out << robot_name(s.robots()[j]) << ":";
+    for (TaskId t : r.plan.robots[j]) out << " " << task_name(s.task(t));
     out << "\n";
   }
   out << "objective: " << r.objective << " (" << to_string(profit) << ", " << r.plan.task_count() << " of "

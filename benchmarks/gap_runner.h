@@ -43,8 +43,9 @@ struct OracleFlags {
 // the oracle options the flags give, validated (throws dta::Error naming the bad field)
 OracleOptions oracle_options_of(const OracleFlags& flags);
 
-// `dta oracle`'s output: one "UAV<j>: T<..> ..." line per robot, the objective and the status
-// lines, or all of it as one JSON line; firstfit's status is "heuristic"
+// `dta oracle`'s output: one "UAV<n>: T<..> ..." line per robot, the objective and the status
+// lines, or all of it as one JSON line (`robots`: the robots' ids, `plan`: each one's task ids);
+// robots and tasks by the ids of the scenario file; firstfit's status is "heuristic"
 std::string format_oracle_plan(OracleKind kind, const OracleResult& result, const Scenario& scenario,
                                ProfitKind profit, bool json);
 

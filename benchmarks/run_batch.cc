@@ -15,22 +15,25 @@ namespace {
 // an undefined metric is an empty field
 std::string number_or_empty(const std::optional<double>& v) { return v ? number_12g(*v) : std::string(); }
 
-// collects the event log of one run as CSV rows
+// collects the event log of one run as CSV rows, robots and tasks by their file ids
 class CsvTrace final : public TraceSink {
  public:
-  void start(const std::string& scenario, AllocatorKind allocator) {
-    scenario_ = scenario;
+  void start(const std::string& name, const Scenario& scenario, AllocatorKind allocator) {
+    name_ = name;
+    scenario_ = &scenario;
     allocator_ = std::string(to_string(allocator));
   }
   void on_event(const TraceEvent& e) override {
-    text_ += scenario_ + "," + allocator_ + "," + std::to_string(e.cycle) + "," + std::string(to_string(e.kind)) + "," +
-             (e.robot ? std::to_string(e.robot->value) : "") + "," + (e.task ? std::to_string(e.task->value) : "") + "," +
-             number_12g(e.position.x) + "," + number_12g(e.position.y) + "\n";
+    text_ += name_ + "," + allocator_ + "," + std::to_string(e.cycle) + "," + std::string(to_string(e.kind)) + "," +
+             (e.robot ? std::to_string(scenario_->robot(*e.robot).label) : "") + "," +
+             (e.task ? std::to_string(scenario_->task(*e.task).label) : "") + "," + number_12g(e.position.x) + "," +
+             number_12g(e.position.y) + "\n";
   }
   const std::string& rows() const { return text_; }
 
  private:
-  std::string scenario_, allocator_, text_;
+  std::string name_, allocator_, text_;
+  const Scenario* scenario_ = nullptr;
 };
 
 // the CSV header: the metrics of docs/model.md#metrics, then the deliveries per message type
@@ -67,8 +70,9 @@ nlohmann::json opt_json(const std::optional<T>& v) {
   return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
 }
 
-// one run as a JSON object: the metrics, and every task's and robot's record
-nlohmann::json run_json(const std::string& scenario, AllocatorKind k, std::uint64_t seed, const RunResult& r) {
+// one run as a JSON object: the metrics, and every task's and robot's record (by file id)
+nlohmann::json run_json(const std::string& scenario, const Scenario& s, AllocatorKind k, std::uint64_t seed,
+                        const RunResult& r) {
   const Metrics& m = r.metrics;
   nlohmann::json j;
   j["scenario"] = scenario;
@@ -93,19 +97,19 @@ nlohmann::json run_json(const std::string& scenario, AllocatorKind k, std::uint6
   j["messages_by_type"] = by_type;
   nlohmann::json tasks = nlohmann::json::array();
   for (const TaskRecord& t : r.tasks) {
-    tasks.push_back({{"id", t.id.value},
+    tasks.push_back({{"id", s.task(t.id).label},
                      {"priority", t.priority},
                      {"appear_time", t.appear_time},
                      {"appear_cycle", opt_json(t.appear_cycle)},
                      {"start_cycle", opt_json(t.start_cycle)},
                      {"completion_cycle", opt_json(t.completion_cycle)},
-                     {"completed_by", t.completed_by ? nlohmann::json(t.completed_by->value) : nlohmann::json(nullptr)},
+                     {"completed_by", t.completed_by ? nlohmann::json(s.robot(*t.completed_by).label) : nlohmann::json(nullptr)},
                      {"distance", t.distance}});
   }
   j["tasks"] = tasks;
   nlohmann::json robots = nlohmann::json::array();
   for (const RobotRecord& rr : r.robots) {
-    robots.push_back({{"id", rr.id.value},
+    robots.push_back({{"id", s.robot(rr.id).label},
                       {"entered", rr.entered},
                       {"distance_moved", rr.distance_moved},
                       {"energy_left", rr.energy_left},
@@ -142,7 +146,7 @@ RunBatchOutput run_batch(const RunBatchSpec& spec, const CapabilityData& data) {
   // every job writes only its own slot, so the thread count does not change the output
   parallel_for(jobs.size(), spec.threads, [&](std::size_t j) {
     Job& job = jobs[j];
-    job.trace.start(spec.files[job.scenario], job.allocator);
+    job.trace.start(spec.files[job.scenario], scenarios[job.scenario], job.allocator);
     job.result = run(scenarios[job.scenario], data, job.allocator, spec.options, spec.seed,
                      spec.trace ? &job.trace : nullptr);
   });
@@ -153,7 +157,7 @@ RunBatchOutput run_batch(const RunBatchSpec& spec, const CapabilityData& data) {
   if (spec.trace) out.trace = "scenario,allocator,cycle,event,robot,task,x,y\n";
   for (const Job& job : jobs) {
     if (spec.json) {
-      json.push_back(run_json(spec.files[job.scenario], job.allocator, spec.seed, job.result));
+      json.push_back(run_json(spec.files[job.scenario], scenarios[job.scenario], job.allocator, spec.seed, job.result));
     } else {
       csv += csv_row(spec.files[job.scenario], job.allocator, spec.seed, job.result.metrics);
     }

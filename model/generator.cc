@@ -165,11 +165,15 @@ Scenario generate_scenario_from_seed(const ScenarioKey& key, std::uint64_t seed,
                    [](const Task& a, const Task& b) { return a.appear_time < b.appear_time; });
   std::stable_sort(robots.begin(), robots.end(),
                    [](const Robot& a, const Robot& b) { return a.enter_time < b.enter_time; });
-  for (std::size_t i = 0; i < tasks.size(); ++i) tasks[i].id = TaskId{static_cast<std::int32_t>(i)};
+  for (std::size_t i = 0; i < tasks.size(); ++i) {
+    tasks[i].id = TaskId{static_cast<std::int32_t>(i)};
+    tasks[i].label = static_cast<std::int64_t>(i);
+  }
   // rank: order of entry among robots with the same capability set
   std::array<int, 128> seen{};
   for (std::size_t i = 0; i < robots.size(); ++i) {
     robots[i].id = RobotId{static_cast<std::int32_t>(i)};
+    robots[i].label = static_cast<std::int64_t>(i);
     robots[i].rank = seen[robots[i].capabilities.bits()]++;
   }
 

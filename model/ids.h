@@ -1,5 +1,9 @@
-// Small value handles for robots and tasks. The value is the id written in scenario files
-// (UAV<n>, T<n>), dense from 0, and doubles as the deterministic tie-break order.
+// Small value handles for robots and tasks. Within a scenario the value is an index, dense from 0:
+// RobotId{k} is the robot with the k-th smallest file id (`UAV<n>`, Robot::label), TaskId{k} the
+// task with the k-th smallest `T<n>` (docs/model.md#entities). Comparing handles therefore compares
+// file ids, and that order is the deterministic tie-break. Outputs (traces, records, plans,
+// tables, errors about a file) name the file id through the scenario, not the index. Outside a
+// scenario (the robot API) the caller numbers robots and tasks freely.
 #pragma once
 
 #include <compare>

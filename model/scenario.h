@@ -1,12 +1,16 @@
 // Tasks, robots and scenarios (docs/model.md#entities and #scenario-files) as immutable values.
 //
 // A scenario is the list of timed commands of a scenario file, in file order, plus the
-// area. Ids are dense: the k-th robot to enter has RobotId{k}, the k-th task introduced
-// (by `appears`, `generates` or `transmitted to`) has TaskId{k}; commands are in
-// non-decreasing time; numbers lie within the limits below. The constructor checks all of this
-// and throws dta::Error.
+// area. Every robot and task carries the id written in the file (`label`: non-negative, at most
+// kMaxScenarioId, distinct among robots and among tasks, in any order and with gaps), and is
+// indexed by its rank among those ids: robots() and tasks() are in ascending label order and
+// RobotId{k} / TaskId{k} name the k-th. Each robot enters once, each task is introduced once
+// (by `appears`, `generates` or `transmitted to`); commands are in non-decreasing time; numbers
+// lie within the limits below. The constructor checks all of this and throws dta::Error.
 #pragma once
 
+#include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <variant>
@@ -28,9 +32,13 @@ inline constexpr double kMaxAreaSide = 1e9;
 inline constexpr double kMinSpeed = 1e-6;         // distance per cycle
 inline constexpr double kMaxSpeed = 1e9;
 inline constexpr double kMaxEndurance = 1e15;     // distance
+// the largest id `UAV<n>` or `T<n>` (a 32-bit signed integer, so every reader of dta's outputs
+// holds it)
+inline constexpr std::int64_t kMaxScenarioId = 2147483647;
 
 struct Task {
-  TaskId id;
+  TaskId id;                  // its index in Scenario::tasks()
+  std::int64_t label = 0;     // the id written in files, T<label>
   Vec2 position;
   int priority = 1;           // 1..5, 1 the most important
   CapabilitySet required;     // one or more
@@ -39,7 +47,8 @@ struct Task {
 };
 
 struct Robot {
-  RobotId id;
+  RobotId id;                    // its index in Scenario::robots()
+  std::int64_t label = 0;        // the id written in files, UAV<label>
   Vec2 position;                 // where it enters
   double heading = 0.0;          // degrees in [0, 360)
   std::optional<double> speed;   // distance per cycle; nullopt: the configured default
@@ -84,19 +93,31 @@ struct Event {
 class Scenario {
  public:
   Scenario() = default;
-  // Checks ids, times, areas and values (see the file comment); throws dta::Error.
+  // Checks ids, times, areas and values (see the file comment); throws dta::Error. robots[k].id
+  // must be RobotId{k} and the labels ascending (tasks likewise); events name robots and tasks
+  // by these indices.
   Scenario(Area area, std::vector<Robot> robots, std::vector<Task> tasks, std::vector<Event> events);
 
+  // The same from robots and tasks listed in any order (as a file introduces them): events name
+  // them by their position in these vectors (RobotId{k} is robots[k]), whose `id` fields are
+  // ignored. Robots and tasks are re-indexed in ascending label order and the events renamed to
+  // match. Throws dta::Error as the constructor does (also on a label used twice).
+  static Scenario from_any_order(Area area, std::vector<Robot> robots, std::vector<Task> tasks,
+                                 std::vector<Event> events);
+
   const Area& area() const { return area_; }
-  // indexed by RobotId::value
+  // in ascending label order, indexed by RobotId::value
   const std::vector<Robot>& robots() const { return robots_; }
-  // indexed by TaskId::value
+  // in ascending label order, indexed by TaskId::value
   const std::vector<Task>& tasks() const { return tasks_; }
   // in file order
   const std::vector<Event>& events() const { return events_; }
 
   const Robot& robot(RobotId id) const { return robots_[static_cast<std::size_t>(id.value)]; }
   const Task& task(TaskId id) const { return tasks_[static_cast<std::size_t>(id.value)]; }
+  // the robot or task whose file id is `label`, if any
+  std::optional<RobotId> find_robot(std::int64_t label) const;
+  std::optional<TaskId> find_task(std::int64_t label) const;
 
   friend bool operator==(const Scenario&, const Scenario&) = default;
 
@@ -106,6 +127,17 @@ class Scenario {
   std::vector<Task> tasks_;
   std::vector<Event> events_;
 };
+
+// "UAV<label>" and "T<label>": how every output names a robot or a task
+std::string robot_name(const Robot& robot);
+std::string task_name(const Task& task);
+
+// The scenario with every robot's label replaced by robot_label(label) and every task's by
+// task_label(label); robots and tasks are re-indexed in ascending new-label order and the events
+// renamed to match (Scenario::from_any_order). A map that keeps the order keeps every index.
+// Throws dta::Error if a map sends two ids to one or outside [0, kMaxScenarioId].
+Scenario relabel(const Scenario& scenario, const std::function<std::int64_t(std::int64_t)>& robot_label,
+                 const std::function<std::int64_t(std::int64_t)>& task_label);
 
 // What a valid scenario holds that no allocator can use, one sentence each, in command order:
 // a command at or past the horizon (its cycle ceil(t) >= max_cycles: it never runs), and a task

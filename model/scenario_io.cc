@@ -28,6 +28,8 @@
 //   - columns count bytes from 1 (a tab is one column); a UTF-8 byte-order mark is skipped.
 //   - a robot that has failed may not generate tasks; a task may be transmitted to a failed
 //     robot (the user does not know it failed).
+//   - ids come in any order and with gaps (UAV<1> may enter before UAV<0>, the first task may be
+//     T<7>); a robot id is used once, a task id once; a robot id and a task id may be equal.
 #include <cctype>
 #include <cerrno>
 #include <charconv>
@@ -36,6 +38,7 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <unordered_map>
 
 #include "model/error.h"
 #include "model/file_io.h"
@@ -97,7 +100,8 @@ class Parser {
            "...`)");
     }
     try {
-      return Scenario(area_, std::move(robots_), std::move(tasks_), std::move(events_));
+      // robots and tasks in file order, re-indexed by ascending id
+      return Scenario::from_any_order(area_, std::move(robots_), std::move(tasks_), std::move(events_));
     } catch (const Error& e) {
       // the checks above should have caught everything; name the file if not
       throw Error(source_ + ": " + e.what());
@@ -284,12 +288,16 @@ class Parser {
     return {v, t};
   }
 
-  // `<n>` after UAV or T: a non-negative integer id
+  // `<n>` after UAV or T: an integer id in [0, kMaxScenarioId]
   std::pair<std::int64_t, Token> read_id(const std::string& prefix) {
     expect_char('<', "'<' after '" + prefix + "'");
     auto [id, tok] = read_integer(prefix + " id");
     if (id < 0)
       fail(tok.pos, prefix + " id " + quoted(tok.text) + " is negative (ids count from 0)");
+    if (id > kMaxScenarioId) {
+      fail(tok.pos, prefix + " id " + quoted(tok.text) + " is too large (ids are at most " +
+                        std::to_string(kMaxScenarioId) + ")");
+    }
     expect_char('>', "'>' after the " + prefix + " id");
     return {id, tok};
   }
@@ -364,9 +372,10 @@ class Parser {
   }
 
   // `at pt<x,y> with priority<p> requiring capability<...>`-style tail of a task command
-  Task read_task_tail(TaskId id, double time, const std::string& point_word) {
+  Task read_task_tail(TaskId id, std::int64_t label, double time, const std::string& point_word) {
     Task t;
     t.id = id;
+    t.label = label;
     t.appear_time = time;
     t.position = read_point(point_word);
     expect_word("with", "'with' before 'priority'");
@@ -398,26 +407,22 @@ class Parser {
   }
 
   // ---- ids ----
+  // Robots and tasks are kept in file order; until the end a RobotId or TaskId is a position in
+  // robots_ or tasks_, and robot_at_ and task_at_ map each file id to it.
   TaskId new_task_id(std::int64_t id, const Token& tok) {
-    const auto next = static_cast<std::int64_t>(tasks_.size());
-    if (id < next) {
+    const auto [it, added] = task_at_.try_emplace(id, tasks_.size());
+    if (!added) {
       fail(tok.pos, "duplicate task id T<" + std::to_string(id) + ">: it was introduced at line " +
-                        std::to_string(task_line_[static_cast<std::size_t>(id)]));
+                        std::to_string(task_line_[it->second]));
     }
-    if (id > next) {
-      fail(tok.pos, "task id T<" + std::to_string(id) +
-                        "> is out of order: the next new task must be T<" + std::to_string(next) +
-                        "> (ids are dense, from 0, in file order)");
-    }
-    return TaskId{static_cast<std::int32_t>(id)};
+    return TaskId{static_cast<std::int32_t>(it->second)};
   }
 
-  // an existing robot: the line it entered at, or an error saying what is wrong
+  // the position of a robot that has entered, or an error saying what is wrong
   std::size_t known_robot(std::int64_t id, const Token& tok, const std::string& does) {
-    if (id >= static_cast<std::int64_t>(robots_.size())) {
-      fail(tok.pos, "UAV<" + std::to_string(id) + "> " + does + " before it enters");
-    }
-    return static_cast<std::size_t>(id);
+    const auto it = robot_at_.find(id);
+    if (it == robot_at_.end()) fail(tok.pos, "UAV<" + std::to_string(id) + "> " + does + " before it enters");
+    return it->second;
   }
 
   // `nan`, `inf` or `infinity` at the cursor (any case): a time that is not finite
@@ -505,18 +510,14 @@ class Parser {
   }
 
   void parse_enters(std::int64_t id, const Token& idt, double time) {
-    const auto next = static_cast<std::int64_t>(robots_.size());
-    if (id < next) {
+    const auto [at, added] = robot_at_.try_emplace(id, robots_.size());
+    if (!added) {
       fail(idt.pos, "duplicate robot id UAV<" + std::to_string(id) + ">: it entered at line " +
-                        std::to_string(robot_line_[static_cast<std::size_t>(id)]));
-    }
-    if (id > next) {
-      fail(idt.pos, "robot id UAV<" + std::to_string(id) +
-                        "> is out of order: the next robot to enter must be UAV<" +
-                        std::to_string(next) + "> (ids are dense, from 0, in order of entry)");
+                        std::to_string(robot_line_[at->second]));
     }
     Robot r;
-    r.id = RobotId{static_cast<std::int32_t>(id)};
+    r.id = RobotId{static_cast<std::int32_t>(at->second)};
+    r.label = id;
     r.enter_time = time;
     expect_word("at", "'at' after 'enters'");
     r.position = read_point("at");
@@ -565,7 +566,7 @@ class Parser {
   void parse_appears(std::int64_t id, const Token& idt, double time) {
     TaskId tid = new_task_id(id, idt);
     expect_word("at", "'at' after 'appears'");
-    add_task(read_task_tail(tid, time, "at"));
+    add_task(read_task_tail(tid, id, time, "at"));
     events_.push_back(Event{time, TaskAppears{tid}});
   }
 
@@ -579,7 +580,7 @@ class Parser {
     auto [tid_raw, tidt] = read_id("T");
     TaskId tid = new_task_id(tid_raw, tidt);
     expect_word("at", "'at' after T<m>");
-    add_task(read_task_tail(tid, time, "at"));
+    add_task(read_task_tail(tid, tid_raw, time, "at"));
     events_.push_back(Event{time, TaskGenerated{RobotId{static_cast<std::int32_t>(r)}, tid}});
   }
 
@@ -601,7 +602,7 @@ class Parser {
     std::size_t r = known_robot(rid, ridt, "is sent a task");
     expect_word("from", "'from' after UAV<m>");
     expect_word("user", "'user' after 'from'");
-    add_task(read_task_tail(tid, time, "user"));
+    add_task(read_task_tail(tid, id, time, "user"));
     events_.push_back(Event{time, TaskTransmitted{tid, RobotId{static_cast<std::int32_t>(r)}}});
   }
 
@@ -622,12 +623,14 @@ class Parser {
   Pos command_start_;
 
   double last_time_ = 0.0;
-  std::vector<Robot> robots_;
+  std::vector<Robot> robots_;                   // in the order they enter
+  std::unordered_map<std::int64_t, std::size_t> robot_at_;  // file id -> position in robots_
   std::vector<std::size_t> robot_line_;         // line each robot entered at
   std::vector<std::size_t> robot_failed_line_;  // line it failed at, 0 if it has not
-  std::vector<Task> tasks_;
+  std::vector<Task> tasks_;                     // in the order they are introduced
+  std::unordered_map<std::int64_t, std::size_t> task_at_;   // file id -> position in tasks_
   std::vector<std::size_t> task_line_;  // line each task was introduced at
-  std::vector<Event> events_;
+  std::vector<Event> events_;           // naming robots and tasks by position
 };
 
 void write_point(std::string& out, Vec2 p) {
@@ -660,7 +663,7 @@ std::string write_scenario(const Scenario& scenario, Area default_area) {
     out += format_number(ev.time) + ": ";
     if (const auto* enters = std::get_if<RobotEnters>(&ev.body)) {
       const Robot& r = scenario.robot(enters->robot);
-      out += "UAV<" + std::to_string(r.id.value) + "> enters at ";
+      out += robot_name(r) + " enters at ";
       write_point(out, r.position);
       out += " heading<" + format_number(r.heading) + ">";
       if (r.speed)
@@ -671,21 +674,19 @@ std::string write_scenario(const Scenario& scenario, Area default_area) {
              std::to_string(r.rank) + ">.";
     } else if (const auto* appears = std::get_if<TaskAppears>(&ev.body)) {
       const Task& t = scenario.task(appears->task);
-      out += "T<" + std::to_string(t.id.value) + "> appears at ";
+      out += task_name(t) + " appears at ";
       write_task_tail(out, t);
       out += ".";
     } else if (const auto* gen = std::get_if<TaskGenerated>(&ev.body)) {
       const Task& t = scenario.task(gen->task);
-      out += "UAV<" + std::to_string(gen->by.value) + "> generates T<" +
-             std::to_string(t.id.value) + "> at ";
+      out += robot_name(scenario.robot(gen->by)) + " generates " + task_name(t) + " at ";
       write_task_tail(out, t);
       out += ".";
     } else if (const auto* fails = std::get_if<RobotFails>(&ev.body)) {
-      out += "UAV<" + std::to_string(fails->robot.value) + "> fails.";
+      out += robot_name(scenario.robot(fails->robot)) + " fails.";
     } else if (const auto* sent = std::get_if<TaskTransmitted>(&ev.body)) {
       const Task& t = scenario.task(sent->task);
-      out += "T<" + std::to_string(t.id.value) + "> transmitted to UAV<" +
-             std::to_string(sent->to.value) + "> from user ";
+      out += task_name(t) + " transmitted to " + robot_name(scenario.robot(sent->to)) + " from user ";
       write_task_tail(out, t);
       out += ".";
     }

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <set>
 #include <sstream>
 
 #include "model/error.h"
@@ -94,6 +95,171 @@ TEST(ScenarioParse, AllFiveCommandsAndTheirCanonicalText) {
       "4.0: UAV<0> fails.\n",
       write_scenario(s));
   EXPECT_EQ(s, parse_scenario(write_scenario(s), "again"));
+}
+
+// ---- ids: distinct, in any order, with gaps (docs/model.md#entities) ----
+
+// in canonical form, so that writing the parsed scenario gives this text back
+const std::string kSparseIds =
+    "1.0: UAV<1> enters at pt<10.0, 10.0> heading<0.0> with capability<BOMB> and rank<0>.\n"
+    "1.0: UAV<0> enters at pt<20.0, 20.0> heading<0.0> with capability<BOMB> and rank<0>.\n"
+    "2.0: T<7> appears at pt<30.0, 30.0> with priority<1> requiring capability<BOMB>.\n"
+    "2.0: UAV<0> generates T<3> at pt<40.0, 40.0> with priority<2> requiring capability<BOMB>.\n"
+    "3.0: T<12> transmitted to UAV<1> from user pt<50.0, 50.0> with priority<3> requiring capability<BOMB>.\n"
+    "4.0: UAV<1> fails.\n"
+    "5.0: UAV<40> enters at pt<60.0, 60.0> heading<0.0> with capability<BOMB> and rank<0>.\n"
+    "5.0: T<0> appears at pt<70.0, 70.0> with priority<4> requiring capability<BOMB>.\n";
+
+TEST(ScenarioIds, AnyDistinctIdsInAnyOrderAreAccepted) {
+  const Scenario s = parse_scenario(kSparseIds, "sparse.txt");
+  // indexed by ascending id, whatever the file order
+  ASSERT_EQ(3u, s.robots().size());
+  ASSERT_EQ(4u, s.tasks().size());
+  std::vector<std::int64_t> robot_ids, task_ids;
+  for (const Robot& r : s.robots()) robot_ids.push_back(r.label);
+  for (const Task& t : s.tasks()) task_ids.push_back(t.label);
+  EXPECT_EQ((std::vector<std::int64_t>{0, 1, 40}), robot_ids);
+  EXPECT_EQ((std::vector<std::int64_t>{0, 3, 7, 12}), task_ids);
+  for (std::size_t k = 0; k < 3; ++k) EXPECT_EQ(RobotId{static_cast<std::int32_t>(k)}, s.robots()[k].id);
+  for (std::size_t k = 0; k < 4; ++k) EXPECT_EQ(TaskId{static_cast<std::int32_t>(k)}, s.tasks()[k].id);
+  // each keeps what its own command said
+  EXPECT_EQ((Vec2{20, 20}), s.robot(RobotId{0}).position);  // UAV<0>
+  EXPECT_EQ((Vec2{10, 10}), s.robot(RobotId{1}).position);  // UAV<1>
+  EXPECT_EQ((Vec2{60, 60}), s.robot(RobotId{2}).position);  // UAV<40>
+  EXPECT_EQ(5.0, s.robot(RobotId{2}).enter_time);
+  EXPECT_EQ((Vec2{70, 70}), s.task(TaskId{0}).position);  // T<0>, introduced last
+  EXPECT_EQ(5.0, s.task(TaskId{0}).appear_time);
+  EXPECT_EQ(2, s.task(TaskId{1}).priority);  // T<3>
+  EXPECT_EQ((Vec2{50, 50}), s.task(TaskId{3}).position);  // T<12>
+  // the commands in file order, naming robots and tasks by index
+  const std::vector<Event> events = {{1.0, RobotEnters{RobotId{1}}},
+                                     {1.0, RobotEnters{RobotId{0}}},
+                                     {2.0, TaskAppears{TaskId{2}}},
+                                     {2.0, TaskGenerated{RobotId{0}, TaskId{1}}},
+                                     {3.0, TaskTransmitted{TaskId{3}, RobotId{1}}},
+                                     {4.0, RobotFails{RobotId{1}}},
+                                     {5.0, RobotEnters{RobotId{2}}},
+                                     {5.0, TaskAppears{TaskId{0}}}};
+  EXPECT_EQ(events, s.events());
+  // looking ids up
+  EXPECT_EQ(RobotId{2}, s.find_robot(40));
+  EXPECT_EQ(RobotId{0}, s.find_robot(0));
+  EXPECT_EQ(std::nullopt, s.find_robot(2));
+  EXPECT_EQ(std::nullopt, s.find_robot(41));
+  EXPECT_EQ(TaskId{2}, s.find_task(7));
+  EXPECT_EQ(std::nullopt, s.find_task(1));
+  EXPECT_EQ("UAV<40>", robot_name(s.robot(RobotId{2})));
+  EXPECT_EQ("T<12>", task_name(s.task(TaskId{3})));
+  // written back in file order under the file's ids
+  EXPECT_EQ(kSparseIds, write_scenario(s));
+  EXPECT_EQ(s, parse_scenario(write_scenario(s), "again"));
+}
+
+TEST(ScenarioIds, TheCasesOnceRejectedAsOutOfOrder) {
+  const std::string robot = " enters at pt<200.0, 200.0> heading<0.0> with speed<1.0> and capability<BOMB> and rank<0>.\n";
+  const std::string task = " appears at pt<100.0, 100.0> with priority<1> requiring capability<BOMB>.\n";
+  // the first robot is UAV<1>
+  EXPECT_EQ("", parse_error("1.0: UAV<1>" + robot));
+  EXPECT_EQ(1, parse_scenario("1.0: UAV<1>" + robot, "a").robot(RobotId{0}).label);
+  // UAV<1> then UAV<0>: UAV<0> acts first
+  const Scenario two = parse_scenario("1.0: UAV<1>" + robot + "2.0: UAV<0>" + robot, "b");
+  EXPECT_EQ(0, two.robot(RobotId{0}).label);
+  EXPECT_EQ(2.0, two.robot(RobotId{0}).enter_time);
+  // the first task is T<7>; T<2> after T<0>; a generated task that skips ids
+  EXPECT_EQ("", parse_error("1.0: UAV<0>" + robot + "2.0: T<7>" + task));
+  EXPECT_EQ("", parse_error("1.0: UAV<0>" + robot + "2.0: T<0>" + task + "2.0: T<2>" + task));
+  EXPECT_EQ("", parse_error("1.0: UAV<0>" + robot + "2.0: T<0>" + task +
+                            "3.0: UAV<0> generates T<5> at pt<10,10> with priority<2> requiring capability<BOMB>.\n"));
+  // the largest id; a robot and a task may share an id
+  EXPECT_EQ("", parse_error("1.0: UAV<2147483647>" + robot + "2.0: T<2147483647>" + task));
+}
+
+TEST(ScenarioIds, ErrorsNameTheFilesIdsAndPlaces) {
+  const std::string robot = " enters at pt<1, 1> heading<0> with capability<BOMB> and rank<0>.\n";
+  const std::string task = " appears at pt<1, 1> with priority<1> requiring capability<BOMB>.\n";
+  EXPECT_EQ("s.txt:3:10: duplicate robot id UAV<9>: it entered at line 1",
+            parse_error("1: UAV<9>" + robot + "1: UAV<2>" + robot + "2.0: UAV<9>" + robot));
+  EXPECT_EQ("s.txt:3:8: duplicate task id T<30>: it was introduced at line 1",
+            parse_error("1: T<30>" + task + "1: T<4>" + task + "2.0: T<30>" + task));
+  EXPECT_EQ("s.txt:3:6: duplicate task id T<30>: it was introduced at line 1",
+            parse_error("1: T<30>" + task + "1: UAV<6>" + robot +
+                        "2: T<30> transmitted to UAV<6> from user pt<1,1> with priority<1> requiring capability<BOMB>.\n"));
+  EXPECT_EQ("s.txt:2:8: UAV<3> fails before it enters", parse_error("1: UAV<7>" + robot + "2: UAV<3> fails.\n"));
+  EXPECT_EQ("s.txt:2:6: T id '2147483648' is too large (ids are at most 2147483647)",
+            parse_error("1: UAV<7>" + robot + "2: T<2147483648>" + task));
+  EXPECT_EQ("s.txt:1:8: UAV id '99999999999999999999' is too large", parse_error("1: UAV<99999999999999999999>" + robot));
+}
+
+TEST(ScenarioIds, RelabelKeepingTheOrderKeepsEveryIndex) {
+  const Scenario s = parse_scenario(kSparseIds, "sparse.txt");
+  const auto f = [](std::int64_t n) { return 3 * n + 5; };
+  const Scenario r = relabel(s, f, f);
+  // the same indices, commands and values; only the ids differ
+  EXPECT_EQ(s.events(), r.events());
+  ASSERT_EQ(s.robots().size(), r.robots().size());
+  for (std::size_t k = 0; k < s.robots().size(); ++k) {
+    Robot expected = s.robots()[k];
+    expected.label = f(expected.label);
+    EXPECT_EQ(expected, r.robots()[k]);
+  }
+  ASSERT_EQ(s.tasks().size(), r.tasks().size());
+  for (std::size_t k = 0; k < s.tasks().size(); ++k) {
+    Task expected = s.tasks()[k];
+    expected.label = f(expected.label);
+    EXPECT_EQ(expected, r.tasks()[k]);
+  }
+  // its text is the original's with every id renamed
+  std::string renamed;
+  const std::regex id(R"((UAV|T)<(\d+)>)");
+  std::string text = write_scenario(s);
+  std::sregex_iterator it(text.begin(), text.end(), id), end;
+  std::size_t last = 0;
+  for (; it != end; ++it) {
+    renamed += text.substr(last, static_cast<std::size_t>(it->position()) - last);
+    renamed += (*it)[1].str() + "<" + std::to_string(f(std::stoll((*it)[2].str()))) + ">";
+    last = static_cast<std::size_t>(it->position() + it->length());
+  }
+  renamed += text.substr(last);
+  EXPECT_EQ(renamed, write_scenario(r));
+  EXPECT_NE(text, renamed);
+  // and it reads back as it is
+  EXPECT_EQ(r, parse_scenario(write_scenario(r), "r.txt"));
+}
+
+TEST(ScenarioIds, RelabelChangingTheOrderReindexes) {
+  const Scenario s = parse_scenario(kSparseIds, "sparse.txt");
+  // robots 0, 1, 40 -> 100, 99, 60; tasks 0, 3, 7, 12 -> 12, 9, 5, 0
+  const Scenario r = relabel(s, [](std::int64_t n) { return 100 - n; }, [](std::int64_t n) { return 12 - n; });
+  std::vector<std::int64_t> robot_ids, task_ids;
+  for (const Robot& x : r.robots()) robot_ids.push_back(x.label);
+  for (const Task& x : r.tasks()) task_ids.push_back(x.label);
+  EXPECT_EQ((std::vector<std::int64_t>{60, 99, 100}), robot_ids);
+  EXPECT_EQ((std::vector<std::int64_t>{0, 5, 9, 12}), task_ids);
+  // each command still names the same robot and task, under the new ids
+  ASSERT_EQ(s.events().size(), r.events().size());
+  for (std::size_t e = 0; e < s.events().size(); ++e) {
+    EXPECT_EQ(s.events()[e].time, r.events()[e].time);
+    ASSERT_EQ(s.events()[e].body.index(), r.events()[e].body.index());
+  }
+  const auto& gen = std::get<TaskGenerated>(r.events()[3].body);
+  EXPECT_EQ(100, r.robot(gen.by).label);   // was UAV<0>
+  EXPECT_EQ(9, r.task(gen.task).label);    // was T<3>
+  EXPECT_EQ((Vec2{40, 40}), r.task(gen.task).position);
+  const auto& sent = std::get<TaskTransmitted>(r.events()[4].body);
+  EXPECT_EQ(99, r.robot(sent.to).label);  // was UAV<1>
+  EXPECT_EQ(0, r.task(sent.task).label);  // was T<12>
+  EXPECT_EQ(r, parse_scenario(write_scenario(r), "r.txt"));
+  // relabelling back gives the original
+  EXPECT_EQ(s, relabel(r, [](std::int64_t n) { return 100 - n; }, [](std::int64_t n) { return 12 - n; }));
+  // a map that merges two ids, or leaves the range, is an error
+  EXPECT_EQ("robot id UAV<5> is used twice",
+            error_of([&] { relabel(s, [](std::int64_t n) { return n == 40 ? 1 : 5; }, [](std::int64_t n) { return n; }); }));
+  EXPECT_EQ("task id T<0> is used twice",
+            error_of([&] { relabel(s, [](std::int64_t n) { return n; }, [](std::int64_t n) { return n / 8; }); }));
+  EXPECT_EQ("robot UAV<-1>: id -1 is outside [0, 2147483647]",
+            error_of([&] { relabel(s, [](std::int64_t n) { return n - 1; }, [](std::int64_t n) { return n; }); }));
+  EXPECT_EQ("task T<2147483648>: id 2147483648 is outside [0, 2147483647]",
+            error_of([&] { relabel(s, [](std::int64_t n) { return n; }, [](std::int64_t n) { return n + kMaxScenarioId - 11; }); }));
 }
 
 TEST(ScenarioParse, WrappingCommentsBlankLinesAndFlexibleSpaces) {
@@ -372,7 +538,15 @@ class RandomScenarioMaker {
       add_event(t);
     }
     if (events_.empty()) add_robot(t);
-    return Scenario(area_, robots_, tasks_, events_);
+    // dense ids in file order, or distinct ones in any order with gaps (up to the largest)
+    if (rng_.bernoulli(0.5)) {
+      for (Robot& r : robots_) r.label = r.id.value;
+      for (Task& k : tasks_) k.label = k.id.value;
+      return Scenario(area_, robots_, tasks_, events_);
+    }
+    draw_ids(robots_);
+    draw_ids(tasks_);
+    return Scenario::from_any_order(area_, robots_, tasks_, events_);
   }
 
  private:
@@ -392,6 +566,20 @@ class RandomScenarioMaker {
     }
   }
   Vec2 point() { return {awkward(0.0, area_.width), awkward(0.0, area_.height)}; }
+  // distinct random ids: small ones (so reversals and near-collisions happen), large ones, the largest
+  template <typename Item>
+  void draw_ids(std::vector<Item>& items) {
+    std::set<std::int64_t> used;
+    for (Item& item : items) {
+      std::int64_t id = 0;
+      do {
+        const std::uint64_t kind = rng_.uniform_int(10);
+        id = kind == 0 ? kMaxScenarioId
+                       : static_cast<std::int64_t>(rng_.uniform_int(kind < 8 ? 3 * items.size() + 1 : 2147483648u));
+      } while (!used.insert(id).second);
+      item.label = id;
+    }
+  }
   CapabilitySet caps() {
     CapabilitySet s;
     while (s.empty())
@@ -575,6 +763,7 @@ class ScenarioChecks : public ::testing::Test {
   Robot robot(int id, double t = 0.0) {
     Robot r;
     r.id = RobotId{id};
+    r.label = id;
     r.position = {1, 1};
     r.capabilities = {C::ElectroOptical};
     r.enter_time = t;
@@ -583,6 +772,7 @@ class ScenarioChecks : public ::testing::Test {
   Task task(int id, double t = 0.0) {
     Task k;
     k.id = TaskId{id};
+    k.label = id;
     k.position = {2, 2};
     k.required = {C::ElectroOptical};
     k.appear_time = t;
@@ -602,22 +792,81 @@ TEST_F(ScenarioChecks, AValidScenarioIsAccepted) {
   EXPECT_EQ("", check({}, {}, {}));
 }
 
-TEST_F(ScenarioChecks, IdsDenseAndInOrder) {
-  EXPECT_EQ("robot number 0 has id UAV<1>, expected UAV<0> (ids are dense and in order)",
+TEST_F(ScenarioChecks, IndexedInAscendingIdOrderEachIntroducedOnce) {
+  // sparse ids, entering and introduced in any order
+  Robot r3 = robot(0), r9 = robot(1, 1);
+  r3.label = 3;
+  r9.label = 9;
+  Task t7 = task(0), t8 = task(1);
+  t7.label = 7;
+  t8.label = 8;
+  EXPECT_EQ("", check({r3, r9}, {t7, t8},
+                      {{0, RobotEnters{RobotId{0}}},
+                       {0, TaskAppears{TaskId{1}}},
+                       {0, TaskAppears{TaskId{0}}},
+                       {1, RobotEnters{RobotId{1}}}}));
+  // an index that is not the position, ids not ascending, an id twice, one out of range
+  EXPECT_EQ("robot number 0 (UAV<1>) has index 1, expected 0 (robots are indexed in ascending id order)",
             check({robot(1)}, {}, {{0, RobotEnters{RobotId{1}}}}));
-  EXPECT_EQ("task number 1 has id T<0>, expected T<1> (ids are dense and in order)",
-            check({}, {task(0), task(0)}, {}));
-  EXPECT_EQ(
-      "event 0 (time 0): robot UAV<1> out of order, expected UAV<0> (robot ids are dense, in "
-      "order)",
-      check({robot(0), robot(1)}, {},
-            {{0, RobotEnters{RobotId{1}}}, {0, RobotEnters{RobotId{0}}}}));
-  EXPECT_EQ("event 1 (time 0): task id T<0> is already used",
+  r9.id = RobotId{0};
+  r3.id = RobotId{1};
+  EXPECT_EQ("robot UAV<3> is listed after UAV<9> (robots are listed in ascending id order)", check({r9, r3}, {}, {}));
+  t8.label = 7;
+  EXPECT_EQ("task id T<7> is used twice", check({}, {t7, t8}, {}));
+  Task big = task(0);
+  big.label = kMaxScenarioId + 1;
+  EXPECT_EQ("task T<2147483648>: id 2147483648 is outside [0, 2147483647]", check({}, {big}, {}));
+  Robot negative = robot(0);
+  negative.label = -4;
+  EXPECT_EQ("robot UAV<-4>: id -4 is outside [0, 2147483647]", check({negative}, {}, {}));
+  // each robot enters once, each task is introduced once, and both name what exists
+  EXPECT_EQ("event 1 (time 0): robot id UAV<0> enters twice",
+            check({robot(0)}, {}, {{0, RobotEnters{RobotId{0}}}, {0, RobotEnters{RobotId{0}}}}));
+  EXPECT_EQ("event 1 (time 0): task id T<0> is introduced twice",
             check({}, {task(0)}, {{0, TaskAppears{TaskId{0}}}, {0, TaskAppears{TaskId{0}}}}));
-  EXPECT_EQ("robot UAV<0> never enters", check({robot(0)}, {}, {}));
+  Robot late = robot(1);
+  late.label = 12;
+  EXPECT_EQ("robot UAV<12> never enters", check({robot(0), late}, {}, {{0, RobotEnters{RobotId{0}}}}));
   EXPECT_EQ("task T<0> is never introduced", check({}, {task(0)}, {}));
-  EXPECT_EQ("event 0 (time 0): robot UAV<3> does not exist",
+  EXPECT_EQ("event 0 (time 0): robot number 3 does not exist (the scenario has 0)",
             check({}, {}, {{0, RobotFails{RobotId{3}}}}));
+  EXPECT_EQ("event 0 (time 0): task number 1 does not exist (the scenario has 1)",
+            check({}, {task(0)}, {{0, TaskAppears{TaskId{1}}}}));
+}
+
+TEST_F(ScenarioChecks, FromAnyOrderSortsByIdAndRenamesTheEvents) {
+  // listed as a file introduces them: UAV<8> before UAV<2>, T<5> before T<1>
+  Robot a = robot(0), b = robot(1);
+  a.label = 8;
+  a.position = {8, 8};
+  b.label = 2;
+  b.position = {2, 2};
+  Task x = task(0), y = task(1);
+  x.label = 5;
+  y.label = 1;
+  y.priority = 4;
+  const Scenario s = Scenario::from_any_order(Area{}, {a, b}, {x, y},
+                                              {{0, RobotEnters{RobotId{0}}},
+                                               {0, RobotEnters{RobotId{1}}},
+                                               {0, TaskAppears{TaskId{0}}},
+                                               {0, TaskGenerated{RobotId{0}, TaskId{1}}}});
+  EXPECT_EQ(2, s.robot(RobotId{0}).label);
+  EXPECT_EQ((Vec2{2, 2}), s.robot(RobotId{0}).position);
+  EXPECT_EQ(RobotId{1}, s.robot(RobotId{1}).id);
+  EXPECT_EQ(1, s.task(TaskId{0}).label);
+  EXPECT_EQ(4, s.task(TaskId{0}).priority);
+  EXPECT_EQ((std::vector<Event>{{0, RobotEnters{RobotId{1}}},
+                                {0, RobotEnters{RobotId{0}}},
+                                {0, TaskAppears{TaskId{1}}},
+                                {0, TaskGenerated{RobotId{1}, TaskId{0}}}}),
+            s.events());
+  // an id twice; an event naming a position past the lists
+  b.label = 8;
+  EXPECT_EQ("robot id UAV<8> is used twice", error_of([&] { Scenario::from_any_order(Area{}, {a, b}, {}, {}); }));
+  EXPECT_EQ("event 0 (time 0): robot number 1 does not exist (the scenario has 1)",
+            error_of([&] { Scenario::from_any_order(Area{}, {a}, {}, {{0, RobotFails{RobotId{1}}}}); }));
+  EXPECT_EQ("event 0 (time 0): task number -1 does not exist (the scenario has 0)",
+            error_of([&] { Scenario::from_any_order(Area{}, {}, {}, {{0, TaskAppears{TaskId{-1}}}}); }));
 }
 
 TEST_F(ScenarioChecks, TimesAndWhoMayAct) {

@@ -38,7 +38,7 @@ std::string scenario_summary(const Scenario& s, const UtilityFunction& uf) {
   if (!orphans.empty()) {
     line += "; " + count(orphans.size(), "task", "tasks") + " no robot can do (";
     for (std::size_t i = 0; i < orphans.size() && i < 5; ++i) {
-      line += (i ? ", T<" : "T<") + std::to_string(orphans[i].value) + ">";
+      line += (i ? ", " : "") + task_name(s.task(orphans[i]));
     }
     line += orphans.size() > 5 ? ", ...)" : ")";
   }

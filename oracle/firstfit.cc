@@ -21,8 +21,8 @@ std::vector<int> firstfit_rounds(const Scenario& scenario, const std::vector<cha
   const std::size_t n = tasks.size(), m = robots.size();
   if (capacities.size() != m) throw Error("firstfit: capacities must have one entry per robot");
   if (suitable.size() != m * n || candidates.size() != n) throw Error("firstfit: tables do not match the scenario");
-  // rounds: each robot in id order takes the first candidate not yet dealt (file order = id
-  // order) that it suits and whose star weight fits what is left of its capacity
+  // rounds: each robot in id order takes the first candidate not yet dealt (in id order) that
+  // it suits and whose star weight fits what is left of its capacity
   std::vector<int> robot_of(n, -1);
   std::vector<double> left = capacities;
   for (bool any = true; any;) {
@@ -45,7 +45,7 @@ std::vector<int> firstfit_rounds(const Scenario& scenario, const std::vector<cha
 Plan plan_of(const Scenario& scenario, const std::vector<int>& robot_of) {
   Plan plan;
   plan.robots.resize(scenario.robots().size());
-  // (a robot takes its tasks in file order: one that did not fit once never fits later)
+  // (in id order, the order the rounds dealt them: one that did not fit once never fits later)
   for (std::size_t i = 0; i < robot_of.size(); ++i) {
     if (robot_of[i] >= 0) plan.robots[static_cast<std::size_t>(robot_of[i])].push_back(scenario.tasks()[i].id);
   }

@@ -22,13 +22,13 @@ void check_plan(const Plan& plan, const Scenario& scenario) {
   for (std::size_t j = 0; j < plan.robots.size(); ++j) {
     for (TaskId t : plan.robots[j]) {
       if (t.value < 0 || static_cast<std::size_t>(t.value) >= task_count) {
-        throw Error("plan of robot " + std::to_string(j) + " names task " + std::to_string(t.value) +
+        throw Error("plan of robot " + robot_name(scenario.robots()[j]) + " names task number " + std::to_string(t.value) +
                     ", which the scenario does not have");
       }
       int& o = owner[static_cast<std::size_t>(t.value)];
       if (o >= 0) {
-        throw Error("plan gives task " + std::to_string(t.value) + " to robots " + std::to_string(o) + " and " +
-                    std::to_string(j));
+        throw Error("plan gives task " + task_name(scenario.task(t)) + " to robots " +
+                    robot_name(scenario.robots()[static_cast<std::size_t>(o)]) + " and " + robot_name(scenario.robots()[j]));
       }
       o = static_cast<int>(j);
     }

@@ -44,6 +44,7 @@ ReducedScenario scenario_from_mkp(const solvers::MkpInstance& mkp) {
   for (int j = 0; j < mkp.knapsacks(); ++j) {
     Robot r;
     r.id = RobotId{j};
+    r.label = j;
     r.position = Vec2{0.0, 0.0};
     r.capabilities = CapabilitySet{Capability::Bomb};
     r.rank = j;
@@ -54,6 +55,7 @@ ReducedScenario scenario_from_mkp(const solvers::MkpInstance& mkp) {
   for (std::size_t i = 0; i < n; ++i) {
     Task t;
     t.id = TaskId{static_cast<std::int32_t>(i)};
+    t.label = static_cast<std::int64_t>(i);
     t.position = Vec2{static_cast<double>(mkp.weights[i]), 0.0};
     t.priority = priority[i];
     t.required = CapabilitySet{Capability::Bomb};

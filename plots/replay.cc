@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <map>
 #include <string>
 
 #include "model/capability.h"
@@ -300,20 +299,20 @@ std::vector<MessageGroup> group_messages(const std::vector<MessageEvent>& messag
 std::string replay_html(const Scenario& scenario, const std::vector<ReplayRun>& runs, double endurance) {
   if (runs.empty()) throw Error("replay: no runs");
   if (!(endurance > 0.0) || !std::isfinite(endurance)) throw Error("replay: endurance must be positive");
-  std::map<std::int32_t, int> robot_index, task_index;
+  const auto n_robots = static_cast<std::int32_t>(scenario.robots().size());
+  const auto n_tasks = static_cast<std::int32_t>(scenario.tasks().size());
   std::string data = "{\"area\":[" + std::to_string(scenario.area().width) + "," + std::to_string(scenario.area().height) +
                      "],\"endurance\":" + std::to_string(endurance) + ",\"robots\":[";
-  // robots: [id, capability bits]; tasks: [id, priority, capability bits, x*10, y*10]
+  // robots: [file id, capability bits]; tasks: [file id, priority, capability bits, x*10, y*10]; the
+  // events and messages name them by their index in these lists (RobotId and TaskId values)
   for (std::size_t i = 0; i < scenario.robots().size(); ++i) {
     const Robot& r = scenario.robots()[i];
-    robot_index[r.id.value] = static_cast<int>(i);
-    data += (i ? ",[" : "[") + std::to_string(r.id.value) + "," + std::to_string(caps_bits(r.capabilities)) + "]";
+    data += (i ? ",[" : "[") + std::to_string(r.label) + "," + std::to_string(caps_bits(r.capabilities)) + "]";
   }
   data += "],\"tasks\":[";
   for (std::size_t i = 0; i < scenario.tasks().size(); ++i) {
     const Task& t = scenario.tasks()[i];
-    task_index[t.id.value] = static_cast<int>(i);
-    data += (i ? ",[" : "[") + std::to_string(t.id.value) + "," + std::to_string(t.priority) + "," +
+    data += (i ? ",[" : "[") + std::to_string(t.label) + "," + std::to_string(t.priority) + "," +
             std::to_string(caps_bits(t.required)) + "," + std::to_string(tenths(t.position.x)) + "," +
             std::to_string(tenths(t.position.y)) + "]";
   }
@@ -327,14 +326,12 @@ std::string replay_html(const Scenario& scenario, const std::vector<ReplayRun>& 
     for (const TraceEvent& e : run.events) {
       int r = -1, t = -1;
       if (e.robot) {
-        const auto it = robot_index.find(e.robot->value);
-        if (it == robot_index.end()) throw Error("replay: the trace names robot " + std::to_string(e.robot->value) + ", not in the scenario");
-        r = it->second;
+        r = e.robot->value;
+        if (r < 0 || r >= n_robots) throw Error("replay: the trace names robot number " + std::to_string(r) + ", not in the scenario");
       }
       if (e.task) {
-        const auto it = task_index.find(e.task->value);
-        if (it == task_index.end()) throw Error("replay: the trace names task " + std::to_string(e.task->value) + ", not in the scenario");
-        t = it->second;
+        t = e.task->value;
+        if (t < 0 || t >= n_tasks) throw Error("replay: the trace names task number " + std::to_string(t) + ", not in the scenario");
       }
       max_cycle = std::max(max_cycle, e.cycle);
       if (!first) data += ',';
@@ -346,10 +343,8 @@ std::string replay_html(const Scenario& scenario, const std::vector<ReplayRun>& 
     first = true;
     // robots by their index in the scenario
     const auto end_index = [&](std::int32_t end) {
-      if (end < 0) return end;
-      const auto it = robot_index.find(end);
-      if (it == robot_index.end()) throw Error("replay: a message names robot " + std::to_string(end) + ", not in the scenario");
-      return it->second;
+      if (end >= n_robots) throw Error("replay: a message names robot number " + std::to_string(end) + ", not in the scenario");
+      return end;
     };
     for (const MessageGroup& g : run.messages) {
       max_cycle = std::max(max_cycle, g.cycle);

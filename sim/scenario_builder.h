@@ -1,5 +1,6 @@
 // Builds small scenarios in code for tests, benchmarks and examples: commands are added in
-// time order, ids are handed out densely in the order robots enter and tasks are introduced.
+// time order, ids (file ids and indices alike) are handed out densely in the order robots enter
+// and tasks are introduced.
 //
 //   dta::ScenarioBuilder b;
 //   dta::RobotId r = b.robot(0.0, {100, 100}, {dta::Capability::Bomb});
@@ -20,7 +21,7 @@ class ScenarioBuilder {
 
   RobotId robot(double time, Vec2 at, CapabilitySet caps, std::optional<double> speed = std::nullopt) {
     const RobotId id{static_cast<std::int32_t>(robots_.size())};
-    robots_.push_back(Robot{id, at, 0.0, speed, caps, 0, time});
+    robots_.push_back(Robot{id, id.value, at, 0.0, speed, caps, 0, time});
     events_.push_back(Event{time, RobotEnters{id}});
     return id;
   }
@@ -47,7 +48,7 @@ class ScenarioBuilder {
  private:
   TaskId new_task(double time, Vec2 at, int priority, CapabilitySet caps) {
     const TaskId id{static_cast<std::int32_t>(tasks_.size())};
-    tasks_.push_back(Task{id, at, priority, caps, time});
+    tasks_.push_back(Task{id, id.value, at, priority, caps, time});
     return id;
   }
   Area area_;

@@ -382,7 +382,7 @@ void Simulation::run_to_decision(int cycle, RobotId robot) {
     throw Error("time " + std::to_string(cycle) + " is outside the horizon 0.." + std::to_string(options_.max_cycles - 1));
   }
   if (robot.value < 0 || idx(robot) >= robots_.size()) {
-    throw Error("robot " + std::to_string(robot.value) + " is not in the scenario");
+    throw Error("robot number " + std::to_string(robot.value) + " is not in the scenario");
   }
   if (paused_) throw Error("simulation: already stopped at a decision");
   for (int k = 0; k < cycle; ++k) {

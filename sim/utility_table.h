@@ -12,10 +12,11 @@
 
 namespace dta {
 
-// Replays the run of `kind` up to robot `robot`'s decision in cycle `time` and writes its state
-// line, the weights and one row per active known task ('*' marks the target) to `out`. Throws
-// dta::Error if there is no such robot or it has not entered by then.
+// Replays the run of `kind` up to the decision in cycle `time` of the robot whose file id is
+// `robot` (UAV<robot>) and writes its state line, the weights and one row per active known task
+// ('*' marks the target) to `out`, every robot and task by its file id. Throws dta::Error if there
+// is no such robot or it has not entered by then.
 void write_utility_table(const Scenario& scenario, const CapabilityData& data, AllocatorKind kind,
-                         const SimOptions& options, std::uint64_t seed, int robot, int time, std::ostream& out);
+                         const SimOptions& options, std::uint64_t seed, std::int64_t robot, int time, std::ostream& out);
 
 }  // namespace dta

@@ -11,16 +11,16 @@ namespace dta {
 
 namespace {
 
-// reads `<digits>` after `prefix` at pos; advances pos
-bool read_id(std::string_view s, std::size_t& pos, std::string_view prefix, int& out) {
+// reads `<digits>` after `prefix` at pos, an id of at most kMaxScenarioId; advances pos
+bool read_id(std::string_view s, std::size_t& pos, std::string_view prefix, std::int64_t& out) {
   while (pos < s.size() && s[pos] == ' ') ++pos;
   if (s.substr(pos, prefix.size()) != prefix) return false;
   pos += prefix.size();
   std::size_t start = pos;
-  int v = 0;
+  std::int64_t v = 0;
   while (pos < s.size() && std::isdigit(static_cast<unsigned char>(s[pos]))) {
-    if (v > 100000000) return false;
     v = v * 10 + (s[pos] - '0');
+    if (v > kMaxScenarioId) return false;
     ++pos;
   }
   if (pos == start || pos >= s.size() || s[pos] != '>') return false;
@@ -49,9 +49,7 @@ std::vector<Expectation> parse_expectations(std::string_view text, const std::st
     std::size_t p = 0;
     Expectation e;
     e.line = std::string(rest.substr(std::min(rest.find_first_not_of(' '), rest.size())));
-    int robot = 0;
-    if (!read_id(rest, p, "UAV<", robot)) throw Error(where + "expected `# expect: UAV<n> completes ...`");
-    e.robot = RobotId{robot};
+    if (!read_id(rest, p, "UAV<", e.robot)) throw Error(where + "expected `# expect: UAV<n> completes ...`");
     while (p < rest.size() && rest[p] == ' ') ++p;
     constexpr std::string_view kCompletes = "completes";
     if (rest.substr(p, kCompletes.size()) != kCompletes) throw Error(where + "expected `completes` after the robot");
@@ -62,9 +60,9 @@ std::vector<Expectation> parse_expectations(std::string_view text, const std::st
       continue;
     }
     for (;;) {
-      int task = 0;
+      std::int64_t task = 0;
       if (!read_id(rest, p, "T<", task)) throw Error(where + "expected a task `T<n>` or `nothing`");
-      e.completes.push_back(TaskId{task});
+      e.completes.push_back(task);
       while (p < rest.size() && rest[p] == ' ') ++p;
       if (p >= rest.size()) break;
       if (rest[p] != ',') throw Error(where + "expected `,` between tasks");
@@ -81,24 +79,32 @@ VerificationResult check_verification(const Scenario& scenario, const std::vecto
   VerificationResult v;
   v.run = run(scenario, data, AllocatorKind::Utility, options, 1);
   for (const Expectation& e : expectations) {
-    if (e.robot.value < 0 || static_cast<std::size_t>(e.robot.value) >= scenario.robots().size()) {
+    const std::optional<RobotId> robot = scenario.find_robot(e.robot);
+    if (!robot) {
       v.failures.push_back(e.line + ": the scenario has no such robot");
+      continue;
+    }
+    const auto missing = std::find_if(e.completes.begin(), e.completes.end(),
+                                      [&](std::int64_t t) { return !scenario.find_task(t); });
+    if (missing != e.completes.end()) {
+      v.failures.push_back(e.line + ": the scenario has no task T<" + std::to_string(*missing) + ">");
       continue;
     }
     // what the robot completed, in order of completion (same cycle: by id)
     std::vector<const TaskRecord*> done;
     for (const TaskRecord& t : v.run.tasks) {
-      if (t.completed_by && *t.completed_by == e.robot) done.push_back(&t);
+      if (t.completed_by && *t.completed_by == *robot) done.push_back(&t);
     }
     std::sort(done.begin(), done.end(), [](const TaskRecord* a, const TaskRecord* b) {
       return *a->completion_cycle != *b->completion_cycle ? *a->completion_cycle < *b->completion_cycle : a->id < b->id;
     });
-    std::vector<TaskId> got;
+    std::vector<std::int64_t> got;
     std::string got_text;
     for (const TaskRecord* t : done) {
-      got.push_back(t->id);
+      const Task& task = scenario.task(t->id);
+      got.push_back(task.label);
       if (!got_text.empty()) got_text += ", ";
-      got_text += "T<" + std::to_string(t->id.value) + "> at cycle " + std::to_string(*t->completion_cycle);
+      got_text += task_name(task) + " at cycle " + std::to_string(*t->completion_cycle);
     }
     if (got != e.completes) {
       v.failures.push_back(e.line + ": got " + (got_text.empty() ? std::string("nothing") : got_text));

@@ -5,6 +5,7 @@
 // check_verification runs the scenario with UF and checks every expectation.
 #pragma once
 
+#include <cstdint>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -15,10 +16,11 @@
 
 namespace dta {
 
+// robots and tasks by the ids written in the file (n of UAV<n>, m of T<m>)
 struct Expectation {
-  RobotId robot;
-  std::vector<TaskId> completes;  // in order of completion; empty: completes nothing
-  std::string line;               // the text, for reports
+  std::int64_t robot = 0;
+  std::vector<std::int64_t> completes;  // in order of completion; empty: completes nothing
+  std::string line;                     // the text, for reports
 };
 
 // the `# expect:` lines of a scenario file; throws dta::Error "source:line: ..." on a

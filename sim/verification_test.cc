@@ -49,12 +49,41 @@ TEST(VerificationDetail, DuplicateWorkBothRobotsChaseBothTasks) {
 TEST(VerificationDetail, ParsesAndRejectsExpectations) {
   const auto e = parse_expectations("# x\n# expect: UAV<0> completes T<1>, T<0>\n# expect: UAV<1> completes nothing\n", "f");
   ASSERT_EQ(e.size(), 2u);
-  EXPECT_EQ(e[0].robot, RobotId{0});
-  EXPECT_EQ(e[0].completes, (std::vector<TaskId>{TaskId{1}, TaskId{0}}));
+  EXPECT_EQ(e[0].robot, 0);
+  EXPECT_EQ(e[0].completes, (std::vector<std::int64_t>{1, 0}));
   EXPECT_TRUE(e[1].completes.empty());
   EXPECT_THROW(parse_expectations("# expect: UAV<0> does T<1>\n", "f"), Error);
   EXPECT_THROW(parse_expectations("# expect: UAV<0> completes T<1> T<2>\n", "f"), Error);
   EXPECT_THROW(parse_expectations("# nothing expected here\n", "f"), Error);
+  // ids as the file writes them, up to the largest
+  const auto big = parse_expectations("# expect: UAV<2147483647> completes T<40>, T<7>\n", "f");
+  EXPECT_EQ(big[0].robot, 2147483647);
+  EXPECT_EQ(big[0].completes, (std::vector<std::int64_t>{40, 7}));
+  EXPECT_THROW(parse_expectations("# expect: UAV<2147483648> completes nothing\n", "f"), Error);
+}
+
+// the expectations name the file's ids: a renumbered scenario with renumbered expectations
+// passes, and the report names the file's ids
+TEST(VerificationDetail, ExpectationsNameTheFilesIds) {
+  const std::string path = std::string(DTA_DATA_DIR) + "/verification/priority.txt";
+  const Scenario s = parse_scenario(read(path), path);
+  const auto f = [](std::int64_t n) { return 3 * n + 5; };
+  const Scenario r = relabel(s, f, f);
+  // UAV<0> completes T<1>, T<0> in the original
+  EXPECT_TRUE(check_verification(r, parse_expectations("# expect: UAV<5> completes T<8>, T<5>\n", "x"), testing::data(),
+                                 SimOptions{}).pass);
+  const VerificationResult wrong =
+      check_verification(r, parse_expectations("# expect: UAV<5> completes T<5>, T<8>\n", "x"), testing::data(), SimOptions{});
+  ASSERT_EQ(1u, wrong.failures.size());
+  EXPECT_EQ("UAV<5> completes T<5>, T<8>: got T<8> at cycle ", wrong.failures[0].substr(0, 47)) << wrong.failures[0];
+  EXPECT_NE(std::string::npos, wrong.failures[0].find(", T<5> at cycle ")) << wrong.failures[0];
+  // the old ids are no longer there
+  const VerificationResult old =
+      check_verification(r, parse_expectations("# expect: UAV<0> completes T<1>, T<0>\n", "x"), testing::data(), SimOptions{});
+  EXPECT_EQ((std::vector<std::string>{"UAV<0> completes T<1>, T<0>: the scenario has no such robot"}), old.failures);
+  const VerificationResult no_task =
+      check_verification(r, parse_expectations("# expect: UAV<5> completes T<8>, T<6>\n", "x"), testing::data(), SimOptions{});
+  EXPECT_EQ((std::vector<std::string>{"UAV<5> completes T<8>, T<6>: the scenario has no task T<6>"}), no_task.failures);
 }
 
 // a wrong expectation is reported, naming what happened
