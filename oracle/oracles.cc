@@ -96,7 +96,7 @@ OracleResult oracle_exact(const Scenario& scenario, const UtilityFunction& utili
   }
   OracleResult r;
   r.plan.robots.resize(scenario.robots().size());
-  // each robot's tasks in file (id) order, the order KS takes them in
+  // each robot's tasks in id order (KS takes them in the order they appear)
   for (int i = 0; i < g.items(); ++i) {
     const int j = assignment[sz(i)];
     if (j >= 0) r.plan.robots[sz(j)].push_back(TaskId{i});
@@ -152,15 +152,15 @@ solvers::RouteInstance route_model(const Scenario& scenario, const UtilityFuncti
     ri.release.push_back(step_cycle(t.appear_time) + (ks ? 0 : 1));
   }
   if (ks) {
-    // the order tasks appeared in: the order of the steps that introduce them
+    // the order tasks appeared in, appear time then id: the order the KS robot takes the tasks
+    // of its plan in (sim/agents.cc)
     ri.wait_then_travel = true;
+    std::vector<int> by_appearance(n);
+    for (std::size_t i = 0; i < n; ++i) by_appearance[i] = static_cast<int>(i);
+    std::stable_sort(by_appearance.begin(), by_appearance.end(),
+                     [&](int a, int b) { return tasks[sz(a)].appear_time < tasks[sz(b)].appear_time; });
     ri.order.assign(n, 0);
-    int rank = 0;
-    for (const Event& e : scenario.events()) {
-      if (const auto* a = std::get_if<TaskAppears>(&e.body)) ri.order[sz(a->task.value)] = rank++;
-      if (const auto* g = std::get_if<TaskGenerated>(&e.body)) ri.order[sz(g->task.value)] = rank++;
-      if (const auto* t = std::get_if<TaskTransmitted>(&e.body)) ri.order[sz(t->task.value)] = rank++;
-    }
+    for (std::size_t k = 0; k < n; ++k) ri.order[sz(by_appearance[k])] = static_cast<int>(k);
   }
   for (std::size_t j = 0; j < m; ++j) {
     solvers::RouteVehicle v;

@@ -84,6 +84,11 @@ struct Known {
 
 bool eligible_distance(const UtilityModel& m, double d, double energy) { return d <= m.d_max() && d <= energy; }
 
+// the order tasks appeared in: appear time, then id (KS, docs/model.md#knapsack-robot-ks)
+bool appears_before(const TaskInfo& a, const TaskInfo& b) {
+  return a.appear_time != b.appear_time ? a.appear_time < b.appear_time : a.id < b.id;
+}
+
 // ---------------------------------------------------------------------------------------------
 // what the broadcaster-based robots (UF, RS, KS) share: the known tasks in id order, the target,
 // announcements and completions
@@ -323,27 +328,30 @@ class RandomAgent final : public BroadcastAgent {
   Rng rng_;
 };
 
-// KS (docs/model.md#knapsack-robot-ks): with no target, the first task of its plan (in the order tasks appeared) that
-// it knows has appeared and is still active; never a task off the plan; no pre-emption
+// KS (docs/model.md#knapsack-robot-ks): with no target, the first task of its plan in the order tasks appeared
+// (appear time, then id) that it knows has appeared and is still active; never a task off the
+// plan; no pre-emption
 class KnapsackAgent final : public BroadcastAgent {
  public:
   explicit KnapsackAgent(const AgentConfig& c) : BroadcastAgent(c) {}
 
   void decide(const RobotSelf&, Outbox&) override {
     if (target_) return;
+    // the plan's tasks it knows of, the one that appeared first (the order the route oracle's
+    // KS form serves them in, oracle/oracles.cc route_model)
+    const TaskInfo* first = nullptr;
     for (TaskId t : plan_) {
-      if (index_of_task(t)) {
-        target_ = t;
-        return;
-      }
+      const std::optional<std::ptrdiff_t> i = index_of_task(t);
+      if (!i) continue;
+      const TaskInfo& info = known_[static_cast<std::size_t>(*i)].info;
+      if (first == nullptr || appears_before(info, *first)) first = &info;
     }
+    if (first != nullptr) target_ = first->id;
   }
 
  protected:
   void on_task_list(std::span<const TaskId> list) override {
     plan_.assign(list.begin(), list.end());
-    // task ids follow the order tasks are introduced in the scenario
-    std::sort(plan_.begin(), plan_.end());
   }
 
  private:

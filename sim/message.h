@@ -86,7 +86,7 @@ struct Message {
   double utility = 0.0;                // Bid: the bidder's utility U(a,t)
   int deadline = 0;                    // CallForProposals: the cycle the auction closes
   double arrival = 0.0;                // Intent: the cycle (fractional) the sender expects to reach the task
-  std::span<const TaskId> task_list;   // TaskList: the robot's plan, in the order tasks appear
+  std::span<const TaskId> task_list;   // TaskList: the robot's plan (KS takes it in the order tasks appear)
   // CbbaBids: the sender's lists, valid only while the message is delivered (copy to keep)
   std::span<const CbbaBid> bids;       // one entry per task it knows and believes active, by id
   std::span<const double> heard;       // heard[k]: the latest cycle of information from robot k

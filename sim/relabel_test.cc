@@ -221,5 +221,50 @@ TEST(Relabel, ChangingTheOrderStillRuns) {
   EXPECT_EQ(static_cast<int>(scenario_set().size() * 2 * allocators().size()), runs);
 }
 
+// KS takes its plan in the order tasks appeared, ties by id, and the route oracle's KS form
+// assumes the same order, so KS realises the route plans, route by route, whatever the ids: here
+// with many tasks appearing together (ties everywhere) and the task ids reversed against the file.
+TEST(Relabel, KsRealisesRoutePlansWhateverTheOrderOfIds) {
+  const UtilityFunction utility(UtilityParams{}, data());
+  const CapabilitySet bomb{Capability::Bomb};
+  Rng rng(derive_seed(99, {5}));
+  int plans = 0, realised = 0;
+  for (int k = 0; k < 60; ++k) {
+    ScenarioBuilder b;
+    const int robots = 1 + static_cast<int>(rng.uniform_int(2));
+    for (int j = 0; j < robots; ++j) b.robot(0.0, {rng.uniform(0, 800), rng.uniform(0, 600)}, bomb, 4.0);
+    // tasks at two times only
+    const int tasks = 6 + static_cast<int>(rng.uniform_int(6));
+    std::vector<double> times;
+    for (int i = 0; i < tasks; ++i) times.push_back(30.0 * static_cast<double>(rng.uniform_int(2)));
+    std::sort(times.begin(), times.end());
+    for (double t : times) b.task(t, {rng.uniform(0, 800), rng.uniform(0, 600)}, 1 + static_cast<int>(rng.uniform_int(5)), bomb);
+    const Scenario r = relabel(b.build(), [](std::int64_t n) { return n; }, [](std::int64_t n) { return 100 - n; });
+    OracleOptions o;
+    o.model.endurance = 1200;
+    o.model.profit = ProfitKind::Priority;
+    SimOptions sim;
+    sim.endurance = 1200;
+    const OracleResult plan = make_oracle_plan(OracleKind::Route, r, utility, o);
+    const RunResult result = run_with_plan(r, data(), plan.plan, sim, 1);
+    EXPECT_LE(completed_profit(result, ProfitKind::Priority), plan.objective) << k;
+    // each robot completes its route's tasks in the route's order
+    bool as_planned = true;
+    for (std::size_t j = 0; j < r.robots().size(); ++j) {
+      std::vector<std::pair<int, TaskId>> done;
+      for (const TaskRecord& t : result.tasks) {
+        if (t.completed_by == RobotId{static_cast<std::int32_t>(j)}) done.emplace_back(*t.completion_cycle, t.id);
+      }
+      std::sort(done.begin(), done.end());
+      std::vector<TaskId> order;
+      for (const auto& d : done) order.push_back(d.second);
+      as_planned = as_planned && order == plan.plan.robots[j];
+    }
+    ++plans;
+    realised += as_planned ? 1 : 0;
+  }
+  EXPECT_GE(realised, plans * 95 / 100) << realised << " of " << plans;
+}
+
 }  // namespace
 }  // namespace dta
