@@ -9,6 +9,7 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <optional>
 
 #include "model/error.h"
 
@@ -195,6 +196,59 @@ void write_file_atomically(const std::string& path_in, std::string_view text, bo
     const std::string why = std::strerror(errno);
     ::unlink(tmp.c_str());
     throw Error(path + ": cannot rename into place: " + why);
+  }
+}
+
+namespace {
+
+// What identifies a file for check_distinct_files; nullopt: never the same as another.
+struct FileIdentity {
+  bool exists = false;
+  dev_t device = 0;
+  ino_t inode = 0;
+  std::string normal;  // absolute, normalised path (a file not there yet)
+  bool operator==(const FileIdentity& o) const {
+    return exists == o.exists && (exists ? device == o.device && inode == o.inode : normal == o.normal);
+  }
+};
+
+std::optional<FileIdentity> identity_of(const std::string& path) {
+  if (path.empty() || path == "-") return std::nullopt;
+  FileIdentity id;
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0) {
+    if (!S_ISREG(st.st_mode)) return std::nullopt;
+    id.exists = true;
+    id.device = st.st_dev;
+    id.inode = st.st_ino;
+    return id;
+  }
+  std::error_code ec;
+  const std::filesystem::path normal = std::filesystem::weakly_canonical(std::filesystem::absolute(path, ec), ec);
+  id.normal = ec ? std::filesystem::absolute(path).lexically_normal().string() : normal.string();
+  return id;
+}
+
+}  // namespace
+
+void check_distinct_files(const std::vector<NamedPath>& inputs, const std::vector<NamedPath>& outputs) {
+  std::vector<std::optional<FileIdentity>> in_ids, out_ids;
+  for (const NamedPath& p : inputs) in_ids.push_back(identity_of(p.path));
+  for (const NamedPath& p : outputs) out_ids.push_back(identity_of(p.path));
+  for (std::size_t o = 0; o < outputs.size(); ++o) {
+    if (!out_ids[o]) continue;
+    for (std::size_t i = 0; i < inputs.size(); ++i) {
+      if (in_ids[i] && *in_ids[i] == *out_ids[o]) {
+        throw Error(outputs[o].what + " " + outputs[o].path + " is " + inputs[i].what + " " + inputs[i].path +
+                    "; write the output elsewhere");
+      }
+    }
+    for (std::size_t p = 0; p < o; ++p) {
+      if (out_ids[p] && *out_ids[p] == *out_ids[o]) {
+        throw Error(outputs[o].what + " " + outputs[o].path + " is also " + outputs[p].what + " " + outputs[p].path +
+                    "; give each output its own file");
+      }
+    }
   }
 }
 

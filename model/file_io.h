@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace dta {
 
@@ -37,6 +38,21 @@ void write_file_atomically(const std::string& path, std::string_view text, bool 
 // Writes all of `text` to the open descriptor `fd`, retrying short writes and EINTR (with
 // O_APPEND one call keeps a line whole); throws dta::Error "path: cannot write: <reason>".
 void write_all(int fd, std::string_view text, const std::string& path);
+
+// A file a command reads or writes, with what names it in messages ("--out", "the scenario file").
+struct NamedPath {
+  std::string what;
+  std::string path;
+};
+
+// Refuses a command whose outputs would overwrite one of its inputs or each other: throws
+// dta::Error "--out s.txt is the scenario file s.txt; write the output elsewhere" (or "... is
+// also --trace ...") before anything is written. Two paths are the same file when they name one
+// existing regular file (device and inode, so links and other spellings count), or, for a file
+// not there yet, when their absolute, normalised forms agree. Standard input and output (`-`)
+// and files that are not regular (devices, pipes: /dev/null may take several outputs) are never
+// the same as anything.
+void check_distinct_files(const std::vector<NamedPath>& inputs, const std::vector<NamedPath>& outputs);
 
 // Makes the folder `dir` and its parents if missing; throws dta::Error
 // "dir: cannot create the folder: <reason>" (a path that cannot be a folder).

@@ -126,5 +126,40 @@ TEST(FileIo, InputTextStopsAtANulByteAndPastTheLimit) {
   fs::remove_all(dir);
 }
 
+TEST(FileIo, OutputsThatAreInputsOrEachOtherAreRefused) {
+  const fs::path dir = fresh_folder("distinct");
+  const std::string input = (dir / "s.txt").string();
+  touch(input, "0: T<0> appears\n");
+  const NamedPath scenario{"the scenario file", input};
+  // the same file by name, by another spelling and through a hard link and a symbolic link
+  const std::string spelled = (dir / "." / "s.txt").string();
+  const std::string hard = (dir / "hard.txt").string();
+  const std::string soft = (dir / "soft.txt").string();
+  fs::create_hard_link(input, hard);
+  fs::create_symlink(input, soft);
+  for (const std::string& out : {input, spelled, hard, soft}) {
+    EXPECT_EQ("--out " + out + " is the scenario file " + input + "; write the output elsewhere",
+              error_of([&] { check_distinct_files({scenario}, {{"--out", out}}); }));
+  }
+  // two outputs not yet written, spelled differently
+  const std::string fresh = (dir / "r.csv").string();
+  const std::string fresh2 = (dir / "sub" / ".." / "r.csv").string();
+  fs::create_directories(dir / "sub");
+  EXPECT_EQ("--trace " + fresh2 + " is also --out " + fresh + "; give each output its own file",
+            error_of([&] { check_distinct_files({scenario}, {{"--out", fresh}, {"--trace", fresh2}}); }));
+  // distinct files, standard streams and devices pass
+  EXPECT_EQ("no error", error_of([&] {
+              check_distinct_files({scenario, {"the configuration", "-"}},
+                                   {{"--out", fresh}, {"--trace", (dir / "t.csv").string()}});
+            }));
+  EXPECT_EQ("no error",
+            error_of([&] { check_distinct_files({scenario}, {{"--out", "/dev/null"}, {"--trace", "/dev/null"}}); }));
+  EXPECT_EQ("no error", error_of([&] { check_distinct_files({{"the scenario file", "-"}}, {{"--out", "-"}}); }));
+  // and nothing was written or removed
+  EXPECT_EQ("0: T<0> appears\n", read_file_text(input));
+  EXPECT_FALSE(fs::exists(fresh));
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace dta
