@@ -3,6 +3,7 @@ add_executable(dta
   main.cc
   cli_util.cc
   allocator_flags.cc
+  sim_flags.cc
   cmd_scenario.cc
   cmd_solve.cc
   cmd_bench.cc

@@ -5,6 +5,20 @@
 
 namespace dta::app {
 
+void add_setting_flags(CLI::App* cmd, SimSetupFlags& f) {
+  cmd->add_option("--config", f.config,
+                  "a study configuration file (docs/model.md#configuration-files): weights, components, m, s, D_max, "
+                  "speed, endurance, cycles, area, CNP period; `dta tune` writes one (best.cfg)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--set", f.sets,
+                  "NAME=VALUE after the configuration, repeatable: w_d, w_p, w_s, w_r, m, s, d_max, cnp_period")
+      ->expected(1)  // one value per --set, so a scenario file after it stays a scenario file
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  cmd->add_flag("--normalize-weights", f.normalize_weights,
+                "scale the four weights (after --config and --set) to sum to 1");
+}
+
 std::string data_dir(const GlobalOptions& global) {
   return global.data_dir.empty() ? default_data_dir() : global.data_dir;
 }

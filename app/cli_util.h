@@ -8,8 +8,14 @@
 
 #include "app/commands.h"
 #include "model/capability_data.h"
+#include "sim/sim_setup.h"
 
 namespace dta::app {
+
+// The setting flags, with one text on every command that simulates: --config FILE, --set
+// NAME=VALUE (repeatable; sim/setting.h), --normalize-weights. They apply in the order of
+// sim/sim_setup.h: the file, the assignments, the normalisation, then the command's own flags.
+void add_setting_flags(CLI::App* cmd, SimSetupFlags& f);
 
 // --data-dir, else the shipped data/ (or $DTA_DATA_DIR)
 std::string data_dir(const GlobalOptions& global);

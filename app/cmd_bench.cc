@@ -41,7 +41,7 @@ struct BenchArgs {
   std::string out;
   std::string scenarios;
   std::string shard = "0/1";
-  std::string config;
+  SimSetupFlags setting;  // --config, --set, --normalize-weights
   bool no_progress = false;
   bool quiet = false;
   bool plots = false;  // --plots: draw the charts into OUT/plots at the end
@@ -56,7 +56,11 @@ void run_bench_command(const BenchArgs& a, const GlobalOptions& global) {
   opts.scenarios_per_set = a.scenarios_per_set;
   opts.seed = a.seed;
   opts.scenarios_dir = a.scenarios;
-  if (!a.config.empty()) plot_methods = chart_methods_of(read_bench_config(a.config, suite, opts, std::cerr));
+  const SimSetupFlags& setting = a.setting;
+  if (!setting.config.empty()) {
+    plot_methods = chart_methods_of(read_bench_config(setting.config, setting.normalize_weights, suite, opts, std::cerr));
+  }
+  apply_sets(setting.sets, setting.normalize_weights, opts.sim);
   apply_allocator_flags(a.allocator, opts.sim);
   HarnessOptions h;
   h.threads = a.threads;
@@ -135,8 +139,7 @@ void add_bench_commands(CLI::App& root, const GlobalOptions& global) {
   bench->add_option("--scenarios", bench_args->scenarios, "read the scenarios of DIR/manifest.csv instead of generating")
       ->check(CLI::ExistingDirectory);
   bench->add_option("--shard", bench_args->shard, "run slice i of N (0-based), e.g. 0/4; combine with `dta merge`");
-  bench->add_option("--config", bench_args->config, "a study configuration file (weights, ranges, cycles, area)")
-      ->check(CLI::ExistingFile);
+  add_setting_flags(bench, bench_args->setting);
   bench->add_flag("--no-progress", bench_args->no_progress, "no progress line, even on a terminal");
   bench->add_flag("--quiet", bench_args->quiet, "print only the final line, not the tables");
   bench->add_flag("--plots", bench_args->plots, "draw the study's charts into OUT/plots at the end (gnuplot; see `dta plot`)");

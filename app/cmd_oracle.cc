@@ -1,11 +1,13 @@
 // `dta oracle`, `dta gap`, `dta hardness`: plans of the oracles, optimality gaps of the
 // allocators against valid bounds, and how hard the instances are (docs/model.md#models-oracles-and-bounds).
+#include <filesystem>
 #include <iostream>
 
 #include "app/cli_util.h"
 #include "app/commands.h"
 #include "benchmarks/gap_runner.h"
 #include "benchmarks/hardness_runner.h"
+#include "model/file_io.h"
 #include "oracle/oracles.h"
 
 namespace dta::app {
@@ -16,9 +18,12 @@ namespace {
 // the flags shared by the three commands
 
 void add_model_flags(CLI::App* cmd, OracleFlags& f) {
+  add_setting_flags(cmd, f.setting);
   cmd->add_option("--profit", f.profit, "what a task is worth: count (1) or priority (60/p)")->default_val("count");
-  cmd->add_option("--endurance", f.endurance, "E: every robot's travel budget (distance units)")->default_val(1500.0);
-  cmd->add_option("--max-cycles", f.max_cycles, "horizon of the runs and of the route oracle (cycles)")->default_val(10000);
+  cmd->add_option("--endurance", f.setting.endurance,
+                  "E: every robot's travel budget (distance units; default: the configuration's, else 1500)");
+  cmd->add_option("--max-cycles", f.setting.max_cycles,
+                  "horizon of the runs and of the route oracle (cycles; default: the configuration's, else 10000)");
   cmd->add_option("--resolution", f.resolution, "distance units per integer weight unit of the models")->default_val(0.01);
   cmd->add_option("--node-limit", f.node_limit,
                   "exact oracle: node limit of the generalised-assignment branch and bound, per scenario (0: none)")
@@ -55,11 +60,12 @@ struct OracleArgs {
 };
 
 void run_oracle(const OracleArgs& a, const GlobalOptions& global) {
-  const CapabilityData data = load_data(global);
-  const UtilityFunction utility(UtilityParams{}, data);
-  const Scenario s = read_scenario_file(a.scenario);
+  const SimSetup setting = oracle_setting_of(a.model, std::cerr);
   const OracleKind kind = parse_oracle(a.oracle);
-  const OracleOptions o = oracle_options_of(a.model);
+  const OracleOptions o = oracle_options_of(a.model, setting.options);
+  const CapabilityData data = load_data(global);
+  const UtilityFunction utility(setting.options.utility, data);
+  const Scenario s = read_scenario_file(a.scenario, setting.area);
   const OracleResult r = make_oracle_plan(kind, s, utility, o);
   check_plan(r.plan, s);
   std::cout << format_oracle_plan(kind, r, s, o.model.profit, a.json);
@@ -98,8 +104,18 @@ void add_oracle_commands(CLI::App& root, const GlobalOptions& global) {
     cmd->add_flag("--no-lp", a->no_lp, "skip the Ipopt LP bound");
     add_model_flags(cmd, a->model);
     cmd->callback([a, &global] {
+      const GapStudySpec spec = gap_spec_of(*a, std::cerr);
+      if (!a->out.empty()) {
+        std::vector<NamedPath> inputs;
+        for (const std::string& file : spec.files) inputs.push_back({"the scenario file", file});
+        if (!a->model.setting.config.empty()) inputs.push_back({"the configuration", a->model.setting.config});
+        const std::filesystem::path dir(a->out);
+        check_distinct_files(inputs, {{"--out's", (dir / "gap.csv").string()},
+                                      {"--out's", (dir / "gap.json").string()},
+                                      {"--out's", (dir / "gap.md").string()}});
+      }
       const CapabilityData data = load_data(global);
-      const GapStudy study = run_gap_study(gap_spec_of(*a), data);
+      const GapStudy study = run_gap_study(spec, data);
       check_gap_chain(study);
       write_gap_outputs(study, a->out);
       std::cout << gap_markdown(study);
@@ -125,7 +141,12 @@ void add_oracle_commands(CLI::App& root, const GlobalOptions& global) {
     red->add_option("--profit", r->profit, "count (equal profits) or priority (profits 60/p, p random)")->default_val("count");
     red->add_option("--range", r->range, "weights up to about this (distance units)")->default_val(100);
     red->add_option("--out", r->out, "write reduction.csv here");
-    red->callback([r, &global] { run_reduction_command(*r, load_data(global), std::cout); });
+    red->callback([r, &global] {
+      std::vector<NamedPath> outputs = {{"--write-scenario", r->write_scenario}};
+      if (!r->out.empty()) outputs.push_back({"--out's", (std::filesystem::path(r->out) / "reduction.csv").string()});
+      check_distinct_files({{"--file", r->file}}, outputs);
+      run_reduction_command(*r, load_data(global), std::cout);
+    });
 
     auto g = std::make_shared<GrowthFlags>();
     CLI::App* gr = hard->add_subcommand("growth", "runtime and nodes of the exact solvers against n, m and the class");
@@ -157,7 +178,7 @@ void add_oracle_commands(CLI::App& root, const GlobalOptions& global) {
     add_model_flags(on, o->model);
     on->callback([o, &global] {
       const CapabilityData data = load_data(global);
-      run_online_study(gap_spec_of(*o), data, std::cout, o->out);
+      run_online_study(gap_spec_of(*o, std::cerr), data, std::cout, o->out);
     });
   }
 }

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "app/allocator_flags.h"
+#include "app/sim_flags.h"
 #include "app/cli_util.h"
 #include "app/commands.h"
 #include "benchmarks/run_batch.h"
@@ -18,31 +19,6 @@
 namespace dta::app {
 
 namespace {
-
-// the simulator flags shared by the three commands; a config file sets defaults, flags win
-struct SimFlags {
-  SimSetupFlags setup;
-  AllocatorFlags allocator;  // communication range and every allocator's own options
-};
-
-void add_sim_flags(CLI::App* cmd, SimFlags& f) {
-  cmd->add_option("--config", f.setup.config, "a study configuration file (weights, components, speed, endurance, cycles, area)")
-      ->check(CLI::ExistingFile);
-  cmd->add_option("--max-cycles", f.setup.max_cycles, "cycles to simulate (default 10000)");
-  cmd->add_option("--message-loss", f.setup.message_loss, "probability that one delivery is dropped, in [0, 1)");
-  cmd->add_flag("--private-transmissions", f.setup.private_transmissions,
-                "a task transmitted to a robot stays with it (default: it relays it)");
-  cmd->add_flag("--normalize-weights", f.setup.normalize_weights, "scale configured weights to sum to 1");
-  cmd->add_flag("--no-early-stop", f.setup.no_early_stop, "simulate every cycle to the horizon");
-  add_allocator_flags(cmd, f.allocator);
-}
-
-SimSetup make_setup(const SimFlags& f) {
-  SimSetup s = read_sim_setup(f.setup, std::cerr);
-  apply_allocator_flags(f.allocator, s.options);
-  s.options.validate();
-  return s;
-}
 
 struct RunFlags {
   std::vector<std::string> scenarios;
@@ -62,6 +38,10 @@ void do_run(const RunFlags& f, const GlobalOptions& global) {
   spec.files = f.scenarios.empty() ? setup.scenarios_from_config : f.scenarios;
   if (spec.files.empty()) throw Error("no scenario: name scenario files, or a --config with ScenarioFileName.N keys");
   spec.allocators = choose_allocators(f.allocators, setup.allocators_from_config);
+  std::vector<NamedPath> inputs;
+  for (const std::string& file : spec.files) inputs.push_back({"the scenario file", file});
+  if (!f.sim.setup.config.empty()) inputs.push_back({"the configuration", f.sim.setup.config});
+  check_distinct_files(inputs, {{"--out", f.out}, {"--trace", f.trace}});
   const CapabilityData data = load_data(global);
   spec.area = setup.area;
   spec.options = setup.options;

@@ -67,10 +67,17 @@ AllocatorColumn parse_column(const std::string& name) {
   return {k, std::nullopt};
 }
 
-OracleOptions oracle_options_of(const OracleFlags& f) {
+SimSetup oracle_setting_of(const OracleFlags& f, std::ostream& err) {
+  SimSetup s = read_sim_setup(f.setting, err);
+  s.options.validate();
+  return s;
+}
+
+OracleOptions oracle_options_of(const OracleFlags& f, const SimOptions& setting) {
   OracleOptions o;
   o.model.profit = parse_profit_kind(f.profit);
-  o.model.endurance = f.endurance;
+  o.model.endurance = setting.endurance;
+  o.default_speed = setting.default_speed;
   o.model.resolution = f.resolution;
   o.exact.node_limit = f.node_limit;
   o.exact.time_limit_seconds = f.time_limit;
@@ -80,7 +87,7 @@ OracleOptions oracle_options_of(const OracleFlags& f) {
   o.exact.mkp.time_limit_seconds = f.time_limit;
   o.route.max_tasks = f.route_tasks;
   o.route.max_robots = f.route_robots;
-  o.max_cycles = f.max_cycles;
+  o.max_cycles = setting.max_cycles;
   o.validate();
   return o;
 }
@@ -116,21 +123,22 @@ std::string format_oracle_plan(OracleKind kind, const OracleResult& r, const Sce
   return out.str();
 }
 
-GapStudySpec gap_spec_of(const GapFlags& a) {
+GapStudySpec gap_spec_of(const GapFlags& a, std::ostream& err) {
   GapStudySpec spec;
-  spec.bounds.oracle = oracle_options_of(a.model);
+  const SimSetup setting = oracle_setting_of(a.model, err);
+  spec.sim = setting.options;
+  spec.area = setting.area;
+  spec.bounds.oracle = oracle_options_of(a.model, spec.sim);
   spec.bounds.mkp.node_limit = a.model.mkp_node_limit;
   spec.bounds.mkp.time_limit_seconds = a.model.time_limit;
   spec.bounds.lp = !a.no_lp;
-  spec.sim.endurance = a.model.endurance;
-  spec.sim.max_cycles = a.model.max_cycles;
   spec.allocators = split_names(a.allocators);
   spec.files = a.scenarios;
   spec.threads = a.threads;
   if (!a.family.empty()) {
     if (!a.scenarios.empty()) throw Error("gap: give scenario files or --family, not both");
     GeneratorOptions g;
-    g.family = parse_capability_mode(a.family, a.central);
+    g.family = parse_capability_mode(a.family, a.central, spec.area);
     g.task_counts = parse_count_list(a.tasks, "--tasks");
     g.robot_counts = parse_count_list(a.robots, "--robots");
     g.count = a.count;
@@ -141,9 +149,11 @@ GapStudySpec gap_spec_of(const GapFlags& a) {
 }
 
 GapStudy run_gap_study(const GapStudySpec& spec, const CapabilityData& data) {
-  const UtilityFunction utility(UtilityParams{}, data);
-  const BoundOptions& bo = spec.bounds;
   spec.sim.validate();
+  // the runs' utility function: KS's planners rank tasks by it in the runs, so the oracles of the
+  // ks- columns and the bounds do too
+  const UtilityFunction utility(spec.sim.utility, data);
+  const BoundOptions& bo = spec.bounds;
 
   GapStudy study;
   study.profit = bo.oracle.model.profit;
@@ -156,7 +166,8 @@ GapStudy run_gap_study(const GapStudySpec& spec, const CapabilityData& data) {
   // every row is a function of its job alone, so the thread count does not change the study
   parallel_for(jobs.size(), spec.threads, [&](std::size_t i) {
     GapJob& job = jobs[i];
-    const Scenario s = job.file.empty() ? generate_scenario_from_seed(job.key, job.seed, data) : read_scenario_file(job.file);
+    const Scenario s = job.file.empty() ? generate_scenario_from_seed(job.key, job.seed, data)
+                                        : read_scenario_file(job.file, spec.area);
     GapRow& row = job.row;
     if (!job.file.empty()) {
       row.tasks = static_cast<int>(s.tasks().size());

@@ -21,15 +21,18 @@
 #include "oracle/gap_study.h"
 #include "sim/allocator.h"
 #include "sim/run.h"
+#include "sim/sim_setup.h"
 
 namespace dta {
 
 // The oracle and model flags that `dta oracle`, `dta gap` and `dta hardness online` share,
-// as given (the defaults are the flags' defaults).
+// as given (the defaults are the flags' defaults). The setting (--config, --set,
+// --normalize-weights, and --endurance and --max-cycles over them) gives the utility function,
+// the speed of robots without one, the endurance, the horizon and the area, to the oracles and
+// to the runs alike.
 struct OracleFlags {
+  SimSetupFlags setting;
   std::string profit = "count";
-  double endurance = 1500.0;
-  int max_cycles = 10000;
   double resolution = 0.01;
   std::int64_t node_limit = 500'000;
   std::int64_t mkp_node_limit = 200;
@@ -40,8 +43,11 @@ struct OracleFlags {
   int route_robots = 3;
 };
 
-// the oracle options the flags give, validated (throws dta::Error naming the bad field)
-OracleOptions oracle_options_of(const OracleFlags& flags);
+// the setting the flags give, validated; the configuration's notes go to `err`
+SimSetup oracle_setting_of(const OracleFlags& flags, std::ostream& err);
+// the oracle options the flags give under that setting, validated (throws dta::Error naming the
+// bad field)
+OracleOptions oracle_options_of(const OracleFlags& flags, const SimOptions& setting);
 
 // `dta oracle`'s output: one "UAV<j>: T<..> ..." line per robot, the objective and the status
 // lines, or all of it as one JSON line; firstfit's status is "heuristic"
@@ -70,7 +76,8 @@ struct GapStudySpec {
   std::optional<GeneratorOptions> generate;  // family, counts, scenarios per set, base seed
   std::vector<std::string> allocators;       // columns: dta run's allocators, ks-firstfit, ks-exact, ks-route
   BoundOptions bounds;                       // the bounds and the oracles of the ks- columns
-  SimOptions sim;                            // endurance and horizon of the runs
+  SimOptions sim;                            // the runs' setting; its utility also ranks the oracles' tasks
+  Area area;                                 // of the files without `area<w,h>.`, and of the generated ones
   int threads = 0;                           // worker threads; 0: one per core
 };
 
@@ -88,8 +95,8 @@ AllocatorColumn parse_column(const std::string& name);
 GapStudy run_gap_study(const GapStudySpec& spec, const CapabilityData& data);
 
 // the study the flags describe: its scenarios (the files, or a generated set), columns and
-// options; throws dta::Error on a bad list or option
-GapStudySpec gap_spec_of(const GapFlags& flags);
+// options; the configuration's notes go to `err`; throws dta::Error on a bad list or option
+GapStudySpec gap_spec_of(const GapFlags& flags, std::ostream& err);
 
 // The chain every row must satisfy (achieved <= best bound); a violation is a bug worth
 // stopping for: throws dta::Error naming the scenario, the column and the bound.

@@ -224,9 +224,9 @@ const std::vector<SuiteDef>& suites() {
   return all;
 }
 
-std::vector<std::string> read_bench_config(const std::string& config, const SuiteDef& suite, SuiteRunOptions& opts,
-                                           std::ostream& err) {
-  const ConfigFile file = load_config_file(config);
+std::vector<std::string> read_bench_config(const std::string& config, bool normalize_weights, const SuiteDef& suite,
+                                           SuiteRunOptions& opts, std::ostream& err) {
+  const ConfigFile file = load_config_file(config, ConfigOptions{.normalize_weights = normalize_weights});
   const StudyConfig& cfg = file.config;
   apply_config(cfg, opts.sim);
   opts.area = cfg.area;

@@ -75,11 +75,12 @@ struct SuiteRunOptions {
 };
 
 // Sets opts.sim (weights, speed, endurance, cycles), opts.area and opts.config_source ("NAME
-// (hash)": a changed file is a different run) from a study configuration file; notes on `err`
-// the keys the suite ignores (its allocators, scenario files and the keys without meaning).
-// Returns the file's PlotMethodNames.N, for the charts.
-std::vector<std::string> read_bench_config(const std::string& config, const SuiteDef& suite, SuiteRunOptions& opts,
-                                           std::ostream& err);
+// (hash)": a changed file is a different run) from a study configuration file, read with the
+// weights normalised when `normalize_weights`; notes on `err` the keys the suite ignores (its
+// allocators, scenario files and the keys without meaning). Returns the file's
+// PlotMethodNames.N, for the charts.
+std::vector<std::string> read_bench_config(const std::string& config, bool normalize_weights, const SuiteDef& suite,
+                                           SuiteRunOptions& opts, std::ostream& err);
 
 // the metric columns of a run (docs/model.md#metrics) and their values from a simulator result
 std::vector<MetricColumn> run_metric_columns();

@@ -190,6 +190,8 @@ class ConfigReader {
       config_.area.height = within(e, kMinAreaSide, kMaxAreaSide);
     else if (k == "AppMaxCycles")
       config_.max_cycles = cycles(e);
+    else if (k == "ContractNet.AuctionPeriod")
+      config_.cnp_auction_period = cycles(e);
     else if (k == "MobileRobotClassPath" || k.rfind("App", 0) == 0)
       config_.ignored_keys.push_back(k);
     else

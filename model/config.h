@@ -23,6 +23,7 @@ struct StudyConfig {
   double default_speed = 1.0;        // MobileRobot.Speed: speed when a scenario gives none
   double endurance = 1500.0;         // MobileRobot.Endurance: E, distance units
   int max_cycles = 10000;            // AppMaxCycles
+  int cnp_auction_period = 10;       // ContractNet.AuctionPeriod: cycles a CNP auction stays open
   Area area;                         // World.Width, World.Height
   std::vector<std::string> scenario_files;  // ScenarioFileName.N, resolved against the config's folder (absolute)
   std::vector<std::string> ignored_keys;    // GUI/logging/plot keys accepted and ignored

@@ -44,6 +44,7 @@ std::string write_config(const StudyConfig& c) {
   line(out, "MobileRobot.Speed", shortest_number(c.default_speed));
   line(out, "MobileRobot.Endurance", shortest_number(c.endurance));
   line(out, "AppMaxCycles", std::to_string(c.max_cycles));
+  line(out, "ContractNet.AuctionPeriod", std::to_string(c.cnp_auction_period));
   line(out, "World.Width", shortest_number(c.area.width));
   line(out, "World.Height", shortest_number(c.area.height));
 

@@ -20,6 +20,7 @@ TEST(WriteConfig, RoundTripsEveryField) {
       "MobileRobot.Speed = 2.5\n"
       "MobileRobot.Endurance = 1200\n"
       "AppMaxCycles = 5000\n"
+      "ContractNet.AuctionPeriod = 7\n"
       "World.Width = 1000\n"
       "World.Height = 700\n"
       "ScenarioFileName.0 = a.txt\n"
@@ -36,6 +37,7 @@ TEST(WriteConfig, RoundTripsEveryField) {
   EXPECT_EQ(second.default_speed, 2.5);
   EXPECT_EQ(second.endurance, 1200.0);
   EXPECT_EQ(second.max_cycles, 5000);
+  EXPECT_EQ(second.cnp_auction_period, 7);
   EXPECT_EQ(second.area, (Area{1000.0, 700.0}));
   EXPECT_EQ(second.scenario_files, first.scenario_files);
   EXPECT_EQ(second.plot_methods, first.plot_methods);

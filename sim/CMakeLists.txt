@@ -15,6 +15,7 @@ add_library(dta_sim
   run.cc
   verification.cc
   sim_setup.cc
+  setting.cc
   utility_table.cc
   stats.cc
 )

@@ -6,6 +6,7 @@
 #include "model/error.h"
 #include "model/lists.h"
 #include "sim/allocator.h"
+#include "sim/setting.h"
 
 namespace dta {
 
@@ -14,6 +15,12 @@ void apply_config(const StudyConfig& config, SimOptions& options) {
   options.default_speed = config.default_speed;
   options.endurance = config.endurance;
   options.max_cycles = config.max_cycles;
+  options.cnp_auction_period = config.cnp_auction_period;
+}
+
+void apply_sets(const std::vector<std::string>& sets, bool normalize_weights, SimOptions& options) {
+  for (const std::string& text : sets) apply_set(options, text);
+  if (normalize_weights && options.utility.weights.sum() != 1.0) options.utility.weights = options.utility.weights.normalized();
 }
 
 SimSetup read_sim_setup(const SimSetupFlags& f, std::ostream& err) {
@@ -36,7 +43,9 @@ SimSetup read_sim_setup(const SimSetupFlags& f, std::ostream& err) {
       err << "dta: note: " << f.config << ": ignored keys with no meaning here: " << join_names(cfg.ignored_keys) << "\n";
     }
   }
+  apply_sets(f.sets, f.normalize_weights, s.options);
   if (f.max_cycles) s.options.max_cycles = *f.max_cycles;
+  if (f.endurance) s.options.endurance = *f.endurance;
   if (f.message_loss) s.options.message_loss = *f.message_loss;
   if (f.private_transmissions) s.options.transmitted_private = true;
   if (f.no_early_stop) s.options.early_stop = false;

@@ -13,10 +13,14 @@
 
 namespace dta {
 
-// the simulator flags as given (unset: the config's value, else the default)
+// The simulator flags as given (unset: the config's value, else the default). They apply in
+// one order on every command: the configuration file, then each `--set NAME=VALUE`
+// (sim/setting.h) in the order given, then --normalize-weights, then the dedicated flags.
 struct SimSetupFlags {
-  std::string config;  // empty: no configuration file
+  std::string config;             // empty: no configuration file
+  std::vector<std::string> sets;  // NAME=VALUE, e.g. "m=200"
   std::optional<int> max_cycles;
+  std::optional<double> endurance;
   std::optional<double> message_loss;
   bool private_transmissions = false;
   bool normalize_weights = false;
@@ -31,12 +35,18 @@ struct SimSetup {
 };
 
 // Copies a configuration's simulator settings into `options`: the utility parameters, the
-// default speed, the endurance and the horizon (the area is the caller's: it is not an option).
+// default speed, the endurance, the horizon and CNP's auction period (the area is the caller's:
+// it is not an option).
 void apply_config(const StudyConfig& config, SimOptions& options);
 
 // Reads the configuration (its ignored keys are noted on `err`), checks its allocator names
 // ("file:line: ..." on a bad one), then applies the flags. The options are not validated yet:
 // the caller may set more of them first.
 SimSetup read_sim_setup(const SimSetupFlags& flags, std::ostream& err);
+
+// The part of that order that follows a configuration: the --set assignments, then the
+// normalisation of the weights when asked. For commands that read their configuration
+// themselves (`dta bench`, `dta gap`); throws dta::Error naming the bad assignment.
+void apply_sets(const std::vector<std::string>& sets, bool normalize_weights, SimOptions& options);
 
 }  // namespace dta

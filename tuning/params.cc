@@ -54,29 +54,6 @@ void make_sum_exact(UtilityWeights& w, int last_free) {
 
 }  // namespace
 
-const std::vector<NamedValue<TunedParam>>& tuned_params() {
-  static const std::vector<NamedValue<TunedParam>> table = {
-      {TunedParam::WeightProximity, {"w_d", "proximity"}, "proximity weight"},
-      {TunedParam::WeightPriority, {"w_p", "priority"}, "priority weight"},
-      {TunedParam::WeightSuitability, {"w_s", "suitability"}, "suitability weight"},
-      {TunedParam::WeightRarity, {"w_r", "rarity"}, "rarity weight"},
-      {TunedParam::SigmoidM, {"m"}, "sigmoid midpoint offset m (distance units)"},
-      {TunedParam::SigmoidS, {"s"}, "sigmoid spread s (distance units, searched as log s)"},
-      {TunedParam::DMax, {"d_max"}, "D_max, the farthest a robot responds to a task (distance units)"},
-      {TunedParam::CnpPeriod, {"cnp_period"}, "CNP auction period (cycles, rounded)"},
-  };
-  return table;
-}
-
-TunedParam parse_tuned_param(std::string_view name) {
-  try {
-    return lookup_name(tuned_params(), name, "parameter", LookupHints{.also = "or 'weights'"});
-  } catch (const Error& e) {
-    throw Error(std::string("tuning: ") + e.what());
-  }
-}
-
-std::string_view to_string(TunedParam p) { return name_of(tuned_params(), p); }
 
 std::vector<double> stick_breaking(const std::vector<double>& z, double mass, double floor) {
   const std::size_t k = z.size() + 1;

@@ -25,24 +25,9 @@
 #include <vector>
 
 #include "model/utility.h"
+#include "sim/setting.h"  // TunedParam: the named parameters
 
 namespace dta {
-
-// one tunable quantity
-enum class TunedParam : std::uint8_t {
-  WeightProximity,    // w_d
-  WeightPriority,     // w_p
-  WeightSuitability,  // w_s
-  WeightRarity,       // w_r
-  SigmoidM,           // m (distance units)
-  SigmoidS,           // s (distance units), searched on a log scale
-  DMax,               // D_max (distance units)
-  CnpPeriod,          // CNP auction period (cycles), rounded to an integer
-};
-inline constexpr int kTunedParamCount = 8;
-const std::vector<NamedValue<TunedParam>>& tuned_params();
-TunedParam parse_tuned_param(std::string_view name);  // throws dta::Error listing the names
-std::string_view to_string(TunedParam p);             // "w_d", "w_p", "w_s", "w_r", "m", "s", "d_max", "cnp_period"
 
 // how the simplex of weights is encoded
 enum class SimplexEncoding : std::uint8_t {

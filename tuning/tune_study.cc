@@ -1,12 +1,15 @@
 #include "tuning/tune_study.h"
 
 #include <cmath>
+#include <filesystem>
 #include <cstdio>
 #include <cstdlib>
 
 #include "model/capability_data.h"
 #include "model/config.h"
 #include "model/error.h"
+#include "model/file_io.h"
+#include "model/format.h"
 #include "model/hash.h"
 #include "model/lists.h"
 #include "model/random.h"
@@ -31,16 +34,19 @@ double to_double(const std::string& text, const std::string& what) {
 
 // the simulator options and area of a --config file (or the defaults), and a note of its source
 struct BaseConfig {
+  StudyConfig file;  // the configuration as read (the defaults without --config)
   SimOptions sim;
   Area area;
   std::string source = "defaults";
 };
 
-BaseConfig read_base(const std::string& config, std::ostream& err) {
+// `normalize`: the file's weights may sum to anything positive (they are scaled later)
+BaseConfig read_base(const std::string& config, std::ostream& err, bool normalize = false) {
   BaseConfig b;
   if (config.empty()) return b;
-  const ConfigFile file = load_config_file(config);
+  const ConfigFile file = load_config_file(config, ConfigOptions{.normalize_weights = normalize});
   const StudyConfig& cfg = file.config;
+  b.file = cfg;
   apply_config(cfg, b.sim);
   b.area = cfg.area;
   // the file's hash goes into the run's fingerprint: a changed config is a different run
@@ -52,6 +58,24 @@ BaseConfig read_base(const std::string& config, std::ostream& err) {
 }
 
 }  // namespace
+
+std::string picked_config_text(const StudyConfig& base, const TuneReport& report, bool maximize,
+                               AllocatorKind allocator) {
+  if (report.repeats.empty()) throw Error("tune: no repeat finished, so no setting was picked");
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < report.repeats.size(); ++i) {
+    const double v = report.repeats[i].validation_picked, w = report.repeats[best].validation_picked;
+    if (maximize ? v > w : v < w) best = i;
+  }
+  const RepeatResult& r = report.repeats[best];
+  StudyConfig c = base;
+  c.utility = r.picked.utility;
+  c.cnp_auction_period = r.picked.cnp_period;
+  return "# the setting `dta tune` picked for " + std::string(to_string(allocator)) + " (repeat " +
+         std::to_string(best) + " of " + std::to_string(report.repeats.size()) + ", validation " +
+         number_17g(r.validation_picked) + "): " + describe(r.picked) +
+         "\n# use it with --config on run, bench, replay, gap, oracle and eval\n" + write_config(c);
+}
 
 std::vector<GeneratorFamily> parse_family_list(const std::string& text, Area area) {
   std::vector<GeneratorFamily> out;
@@ -71,24 +95,7 @@ std::vector<GeneratorFamily> parse_family_list(const std::string& text, Area are
 }
 
 void apply_setting(TunedSetting& t, const std::string& assignment) {
-  const std::size_t eq = assignment.find('=');
-  if (eq == std::string::npos) throw Error("--set '" + assignment + "': the form is NAME=VALUE, e.g. m=200");
-  const TunedParam p = parse_tuned_param(assignment.substr(0, eq));
-  const double v = to_double(assignment.substr(eq + 1), "--set " + assignment.substr(0, eq));
-  UtilityParams& u = t.utility;
-  switch (p) {
-    case TunedParam::WeightProximity: u.weights.proximity = v; break;
-    case TunedParam::WeightPriority: u.weights.priority = v; break;
-    case TunedParam::WeightSuitability: u.weights.suitability = v; break;
-    case TunedParam::WeightRarity: u.weights.rarity = v; break;
-    case TunedParam::SigmoidM: u.sigmoid_m = v; break;
-    case TunedParam::SigmoidS: u.sigmoid_s = v; break;
-    case TunedParam::DMax: u.d_max = v; break;
-    case TunedParam::CnpPeriod:
-      if (v < 1 || v != std::floor(v)) throw Error("--set cnp_period: must be a positive integer");
-      t.cnp_period = static_cast<int>(v);
-      break;
-  }
+  apply_assignment(parse_assignment(assignment), t.utility, t.cnp_period);
 }
 
 void apply_bound(ParamSpace& space, const std::string& text) {
@@ -156,18 +163,20 @@ void run_tune_study(const TuneStudyArgs& a, const std::string& data_dir, std::os
   const CapabilityData data = CapabilityData::load(data_dir);
   SimPoolEvaluator evaluator(data, sim, allocator, o.objective, a.threads);
   const TuneReport r = run_tuning(o, evaluator);
+  write_file_atomically((std::filesystem::path(a.out) / "best.cfg").string(),
+                        picked_config_text(base.file, r, o.objective.maximize(), allocator));
   out << r.markdown << "\n";
   char line[400];
   std::snprintf(line, sizeof line,
-                "tune: %d evaluations logged in %.2f s wall time on %d threads; outputs in %s (result.json, report.md, "
-                "evaluations*.csv, timing.json)\n",
+                "tune: %d evaluations logged in %.2f s wall time on %d threads; outputs in %s (best.cfg, result.json, "
+                "report.md, evaluations*.csv, timing.json)\n",
                 r.evaluations, r.wall_seconds,
                 worker_count(a.threads), a.out.c_str());
   out << line;
 }
 
 void run_eval_study(const EvalStudyArgs& a, const std::string& data_dir, std::ostream& out, std::ostream& err) {
-  const BaseConfig base = read_base(a.config, err);
+  const BaseConfig base = read_base(a.config, err, a.normalize);
   TunedSetting t;
   t.utility = base.sim.utility;
   t.cnp_period = base.sim.cnp_auction_period;

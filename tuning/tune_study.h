@@ -11,7 +11,10 @@
 
 #include "model/generator.h"
 #include "model/geometry.h"
+#include "model/config.h"
+#include "sim/allocator.h"
 #include "tuning/params.h"
+#include "tuning/tuner.h"
 
 namespace dta {
 
@@ -24,6 +27,13 @@ void apply_setting(TunedSetting& setting, const std::string& assignment);
 
 // "m=0:500": the search bounds of one parameter (not a weight); throws dta::Error naming --bound
 void apply_bound(ParamSpace& space, const std::string& text);
+
+// best.cfg of a tuning: the configuration `base` (the --config file, or the defaults) with the
+// picked setting in place of its utility parameters and auction period, behind two comment
+// lines naming the allocator and the setting. With several repeats, the one whose pick scored
+// best on validation (the first of equals). Throws dta::Error when no repeat finished.
+std::string picked_config_text(const StudyConfig& base, const TuneReport& report, bool maximize,
+                               AllocatorKind allocator);
 
 // the flags of `dta tune`, as given
 struct TuneStudyArgs {

@@ -1,0 +1,28 @@
+#include "app/sim_flags.h"
+
+#include <iostream>
+
+#include "app/cli_util.h"
+
+namespace dta::app {
+
+void add_sim_flags(CLI::App* cmd, SimFlags& f) {
+  add_setting_flags(cmd, f.setup);
+  cmd->add_option("--max-cycles", f.setup.max_cycles, "cycles to simulate (default: the configuration's, else 10000)");
+  cmd->add_option("--endurance", f.setup.endurance,
+                  "E: every robot's travel budget (distance units; default: the configuration's, else 1500)");
+  cmd->add_option("--message-loss", f.setup.message_loss, "probability that one delivery is dropped, in [0, 1)");
+  cmd->add_flag("--private-transmissions", f.setup.private_transmissions,
+                "a task transmitted to a robot stays with it (default: it relays it)");
+  cmd->add_flag("--no-early-stop", f.setup.no_early_stop, "simulate every cycle to the horizon");
+  add_allocator_flags(cmd, f.allocator);
+}
+
+SimSetup make_setup(const SimFlags& f) {
+  SimSetup s = read_sim_setup(f.setup, std::cerr);
+  apply_allocator_flags(f.allocator, s.options);
+  s.options.validate();
+  return s;
+}
+
+}  // namespace dta::app

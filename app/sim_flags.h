@@ -1,0 +1,23 @@
+// The simulator flags of every command that runs allocators on scenario files (`dta run`,
+// `verify`, `utility`, `replay`): the setting (--config, --set, --normalize-weights), the run
+// options and every allocator's own options, read into one validated SimSetup.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include "app/allocator_flags.h"
+#include "sim/sim_setup.h"
+
+namespace dta::app {
+
+struct SimFlags {
+  SimSetupFlags setup;
+  AllocatorFlags allocator;  // communication range and every allocator's own options
+};
+
+void add_sim_flags(CLI::App* cmd, SimFlags& f);
+
+// the configuration, then --set, --normalize-weights and the flags (sim/sim_setup.h), validated
+SimSetup make_setup(const SimFlags& f);
+
+}  // namespace dta::app
