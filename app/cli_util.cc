@@ -1,7 +1,10 @@
 #include "app/cli_util.h"
 
+#include <iostream>
+
 
 #include "model/error.h"
+#include "model/names.h"
 
 namespace dta::app {
 
@@ -17,6 +20,10 @@ void add_setting_flags(CLI::App* cmd, SimSetupFlags& f) {
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   cmd->add_flag("--normalize-weights", f.normalize_weights,
                 "scale the four weights (after --config and --set) to sum to 1");
+}
+
+void deprecation_note(const std::string& old_name, const std::string& new_name) {
+  std::cerr << "dta: note: " << old_name << " is deprecated; use " << new_name << "\n";
 }
 
 std::string data_dir(const GlobalOptions& global) {
@@ -50,6 +57,66 @@ void add_value_checks(CLI::App& app) {
     if (option->get_type_name().rfind("UINT", 0) == 0) option->check(non_negative);
   }
   for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) add_value_checks(*sub);
+}
+
+namespace {
+
+// "dta run", the command line of `app` from the root
+std::string command_path(const CLI::App* app) {
+  std::string path;
+  for (const CLI::App* a = app; a != nullptr; a = a->get_parent()) {
+    path = (a->get_parent() == nullptr ? std::string("dta") : a->get_name()) + (path.empty() ? "" : " ") + path;
+  }
+  return path;
+}
+
+// the nearest of `names` to `word` (model/names.h's rule), or empty
+std::string nearest(const std::vector<std::string>& names, const std::string& word) {
+  std::vector<NamedValue<int>> table;
+  for (const std::string& n : names) table.push_back({0, {n}, ""});
+  return std::string(near_miss(table, word));
+}
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+}  // namespace
+
+std::string usage_error_line(CLI::App& root, const CLI::ParseError& error) {
+  // the deepest subcommand the parse reached
+  CLI::App* app = &root;
+  for (std::vector<CLI::App*> parsed = app->get_subcommands(); !parsed.empty(); parsed = app->get_subcommands()) {
+    app = parsed.front();
+  }
+  const std::string where = command_path(app);
+  std::string message = error.what();
+  const std::vector<std::string> left = app->remaining();
+  const std::vector<CLI::App*> subs = app->get_subcommands([](CLI::App*) { return true; });
+  const bool extras = dynamic_cast<const CLI::ExtrasError*>(&error) != nullptr;
+  // CLI11 reports a missing subcommand before the words it could not place
+  const bool no_subcommand = dynamic_cast<const CLI::RequiredError*>(&error) != nullptr && !subs.empty() &&
+                             app->get_subcommands().empty() && message.find("subcommand") != std::string::npos;
+  std::vector<std::string> sub_names;
+  for (const CLI::App* sub : subs) sub_names.push_back(sub->get_name());
+  const std::string word = left.empty() ? std::string() : left.front();
+  if (extras && word.size() > 1 && word[0] == '-') {
+    std::vector<std::string> flags;
+    for (const CLI::Option* o : app->get_options()) {
+      for (const std::string& n : o->get_lnames()) flags.push_back("--" + n);
+    }
+    const std::string name = word.substr(0, word.find('='));
+    message = "unknown flag '" + name + "' of `" + where + "`";
+    if (const std::string guess = nearest(flags, name); !guess.empty()) message += "; did you mean '" + guess + "'?";
+  } else if ((extras || no_subcommand) && !subs.empty() && !word.empty() && word[0] != '-') {
+    message = "unknown subcommand '" + word + "' of `" + where + "` (valid: " + joined(sub_names) + ")";
+    if (const std::string guess = nearest(sub_names, word); !guess.empty()) message += "; did you mean '" + guess + "'?";
+  } else if (no_subcommand) {
+    message = "`" + where + "` needs a subcommand: " + joined(sub_names);
+  }
+  return message + " (see `" + where + " --help`)";
 }
 
 }  // namespace dta::app

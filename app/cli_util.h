@@ -17,6 +17,19 @@ namespace dta::app {
 // sim/sim_setup.h: the file, the assignments, the normalisation, then the command's own flags.
 void add_setting_flags(CLI::App* cmd, SimSetupFlags& f);
 
+// "dta: note: OLD is deprecated; use NEW" on standard error
+void deprecation_note(const std::string& old_name, const std::string& new_name);
+
+// An old spelling of an option that keeps working for one release: it sets `target` as the
+// current spelling does and prints "dta: note: OLD is deprecated; use NEW" on standard error.
+// It is left out of the help.
+template <typename T>
+CLI::Option* add_deprecated_option(CLI::App* cmd, const std::string& old_name, const std::string& new_name,
+                                   T& target) {
+  return cmd->add_option(old_name, target, "deprecated: use " + new_name)
+      ->group("")
+      ->each([old_name, new_name](const std::string&) { deprecation_note(old_name, new_name); });
+}
 // --data-dir, else the shipped data/ (or $DTA_DATA_DIR)
 std::string data_dir(const GlobalOptions& global);
 
@@ -31,5 +44,11 @@ CapabilityData load_data(const GlobalOptions& global);
 // - an unsigned number (seeds, counts: type UINT) rejects a negative one with "--seed: must be
 //   a non-negative integer, got '-1'" (CLI11 would read -1 as 2^64 - 1).
 void add_value_checks(CLI::App& app);
+
+// The one line dta prints for a command line it cannot parse (after "dta: error: "): CLI11's
+// message, an unknown subcommand or flag named with the nearest known one ("unknown subcommand
+// 'frobnicate' of `dta` (valid: ...); did you mean 'generate'?"), and where the help is ("see
+// `dta run --help`"). `root` is the app after the failed parse.
+std::string usage_error_line(CLI::App& root, const CLI::ParseError& error);
 
 }  // namespace dta::app

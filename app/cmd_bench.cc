@@ -117,7 +117,9 @@ void add_bench_commands(CLI::App& root, const GlobalOptions& global) {
   gen->add_option("--tasks", gen_args->flags.tasks, "task counts, comma separated (default 1,2,5,10,25,50,100)")
       ->check(not_empty);
   gen->add_option("--robots", gen_args->flags.robots, "robot counts, comma separated (default 1,2,5,10)")->check(not_empty);
-  gen->add_option("--caps", gen_args->flags.caps, "BOMB or another capability (homogeneous), ANY, or MULTI")->check(not_empty);
+  gen->add_option("--family", gen_args->flags.caps, "BOMB or another capability (homogeneous), ANY, or MULTI")
+      ->check(not_empty);
+  add_deprecated_option(gen, "--caps", "--family", gen_args->flags.caps)->check(not_empty);
   gen->add_flag("--central", gen_args->flags.central, "robots start at the area's centre");
   gen->add_option("--count", gen_args->flags.count, "scenarios per (tasks, robots) set")->default_val(50)->check(CLI::Range(1, 999999));
   gen->add_option("--seed", gen_args->flags.seed, "base seed")->default_val(1);

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "app/allocator_flags.h"
 #include "app/cli_util.h"
 #include "app/commands.h"
 #include "benchmarks/gap_runner.h"
@@ -55,7 +56,8 @@ void add_model_flags(CLI::App* cmd, OracleFlags& f) {
 struct OracleArgs {
   std::string scenario;
   std::string oracle = "firstfit";
-  bool json = false;
+  std::string format = "text";
+  bool json = false;  // --json, the old spelling of --format json
   OracleFlags model;
 };
 
@@ -68,7 +70,7 @@ void run_oracle(const OracleArgs& a, const GlobalOptions& global) {
   const Scenario s = read_scenario_file(a.scenario, setting.area);
   const OracleResult r = make_oracle_plan(kind, s, utility, o);
   check_plan(r.plan, s);
-  std::cout << format_oracle_plan(kind, r, s, o.model.profit, a.json);
+  std::cout << format_oracle_plan(kind, r, s, o.model.profit, a.format == "json");
 }
 
 }  // namespace
@@ -80,9 +82,16 @@ void add_oracle_commands(CLI::App& root, const GlobalOptions& global) {
     CLI::App* cmd = root.add_subcommand("oracle", "plan a scenario with an oracle (firstfit, exact, route) and print the plan");
     cmd->add_option("SCENARIO", a->scenario, "scenario file")->required()->check(CLI::ExistingFile);
     cmd->add_option("--oracle", a->oracle, "firstfit, exact or route")->default_val("firstfit");
-    cmd->add_flag("--json", a->json, "print the plan as JSON");
+    cmd->add_option("--format", a->format, "text or json")->default_val("text")->check(CLI::IsMember({"text", "json"}));
+    cmd->add_flag("--json", a->json, "deprecated: use --format json")->group("");
     add_model_flags(cmd, a->model);
-    cmd->callback([a, &global] { run_oracle(*a, global); });
+    cmd->callback([a, &global] {
+      if (a->json) {
+        deprecation_note("--json", "--format json");
+        a->format = "json";
+      }
+      run_oracle(*a, global);
+    });
   }
   // dta gap
   {
@@ -98,9 +107,11 @@ void add_oracle_commands(CLI::App& root, const GlobalOptions& global) {
     cmd->add_option("--seed", a->seed, "generate: base seed; also seeds the runs")->default_val(1);
     cmd->add_option("--threads", a->threads, "worker threads (0: one per core)")->default_val(0)->check(CLI::Range(0, 4096));
     cmd->add_option("--out", a->out, "write gap.csv, gap.json and gap.md here");
-    cmd->add_option("--allocators", a->allocators,
-                    "columns: any allocator of dta run (uf, rs, cnp, ...), ks-firstfit, ks-exact, ks-route")
+    cmd->add_option("--allocator", a->allocators,
+                    "columns, comma separated: ks-firstfit, ks-exact, ks-route (KS planned by that oracle) and any "
+                    "allocator of dta run:" + allocators_help())
         ->default_val("uf,rs,cnp,ks-firstfit,ks-exact,ks-route");
+    add_deprecated_option(cmd, "--allocators", "--allocator", a->allocators);
     cmd->add_flag("--no-lp", a->no_lp, "skip the Ipopt LP bound");
     add_model_flags(cmd, a->model);
     cmd->callback([a, &global] {
@@ -129,7 +140,7 @@ void add_oracle_commands(CLI::App& root, const GlobalOptions& global) {
     auto r = std::make_shared<ReductionFlags>();
     CLI::App* red = hard->add_subcommand(
         "reduce", "the reduction of docs/model.md#knapsack-view: MKP instances become one-base scenarios; the exact oracle must return the MKP optimum");
-    red->add_option("--file", r->file, "one MKP instance file (solvers/instance_io.h) instead of generated ones")
+    red->add_option("--file", r->file, "one MKP instance file (docs/solvers.md#instance-files) instead of generated ones")
         ->check(CLI::ExistingFile);
     red->add_option("--write-scenario", r->write_scenario, "with --file: write the scenario here");
     red->add_option("--class", r->classes, "instance classes, comma separated: unc, wcor, scor, iscor, ss")

@@ -80,9 +80,9 @@ void add_run_commands(CLI::App& root, const GlobalOptions& global) {
                     "allocators, comma separated, or all (the study's four: uf, rs, cnp, ks); by name or the "
                     "study's class name:" + allocators_help());
     cmd->add_option("--seed", f->seed, "run seed (RS streams, message loss)")->default_val(1);
-    cmd->add_option("--threads", f->threads, "runs at once (results are the same for any count)")
+    cmd->add_option("--threads", f->threads, "runs at once, 0: one per core (results are the same for any count)")
         ->default_val(1)
-        ->check(CLI::Range(1, 4096));
+        ->check(CLI::Range(0, 4096));
     cmd->add_option("--format", f->format, "csv or json")->default_val("csv");
     cmd->add_option("--out", f->out, "write the results here (default: standard output)");
     cmd->add_option("--trace", f->trace, "write the event log (cycle, event, robot, task, x, y) as CSV here");

@@ -69,7 +69,7 @@ void solve_lap(const LapFlags& flags) {
 void add_lap_problem(CLI::App& solve) {
   auto flags = std::make_shared<LapFlags>();
   CLI::App* cmd = solve.add_subcommand("lap", "linear assignment, rectangular, forbidden pairs (Jonker-Volgenant)");
-  cmd->add_option("FILE", flags->file, "instance file (format: solvers/assignment_io.h)")->required();
+  cmd->add_option("FILE", flags->file, "instance file (format: docs/solvers.md#instance-files)")->required();
   cmd->add_flag("--maximize", flags->maximize, "maximise the total instead of minimising it");
   cmd->add_option("--format", flags->format, "output: text or json")->check(CLI::IsMember({"text", "json"}));
   cmd->callback([flags] { solve_lap(*flags); });
@@ -80,7 +80,7 @@ void add_problem(CLI::App& solve, const std::string& name, const std::string& he
                  void (*run)(const SolveFlags&)) {
   auto flags = std::make_shared<SolveFlags>();
   CLI::App* cmd = solve.add_subcommand(name, help);
-  cmd->add_option("FILE", flags->file, "instance file (format: solvers/instance_io.h)")->required();
+  cmd->add_option("FILE", flags->file, "instance file (format: docs/solvers.md#instance-files)")->required();
   cmd->add_option("--time-limit", flags->time_limit, "stop after this many seconds (0: no limit)")
       ->check(CLI::Range(0.0, 1e12));
   cmd->add_option("--node-limit", flags->node_limit, "stop after this many nodes / states (0: no limit)")
@@ -109,7 +109,7 @@ void add_solve_commands(CLI::App& root, const GlobalOptions& /*global*/) {
   auto flags = std::make_shared<GenerateFlags>();
   solvers::InstanceFileSpec& s = flags->spec;
   solvers::GeneratorOptions& g = s.options;
-  CLI::App* gen = instance->add_subcommand("generate", "random instance of a standard class (solvers/instance_generator.h)");
+  CLI::App* gen = instance->add_subcommand("generate", "random instance of a standard class (docs/solvers.md#using-them)");
   gen->add_option("--problem", s.problem, "kp, mkp or lap")->check(CLI::IsMember({"kp", "mkp", "lap"}));
   gen->add_option("--class", s.instance_class, solvers::instance_class_names());
   gen->add_option("--capacities", s.capacities, solvers::capacity_kind_names() + " (mkp)");

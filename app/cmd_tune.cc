@@ -3,6 +3,7 @@
 #include <iostream>
 #include <memory>
 
+#include "app/allocator_flags.h"
 #include "app/cli_util.h"
 #include "app/commands.h"
 #include "tuning/tune_study.h"
@@ -42,7 +43,7 @@ void add_tune_commands(CLI::App& root, const GlobalOptions& global) {
   tune->add_option("--threads", ta->threads, "worker threads (default: one per core)")->check(CLI::Range(0, 4096));
   tune->add_option("--out", ta->out, "output folder; rerun the same command to resume")->capture_default_str();
   tune->add_option("--config", ta->config, "a study configuration file (base weights, ranges, cycles, area)")->check(CLI::ExistingFile);
-  tune->add_option("--allocator", ta->allocator, "the allocator whose results are optimised (uf, cnp, ...)")->capture_default_str();
+  tune->add_option("--allocator", ta->allocator, "the allocator whose results are optimised:" + allocators_help())->capture_default_str();
   tune->add_option("--free", ta->free, "free parameters: weights (all four) or w_d,w_p,w_s,w_r, m, s, d_max, cnp_period; "
                                         "the others stay fixed at the base")->capture_default_str();
   tune->add_option("--bound", ta->bounds, "NAME=LO:HI for m (0:500), s (10:1000), d_max (100:1000), cnp_period (1:50)");
@@ -67,7 +68,7 @@ void add_tune_commands(CLI::App& root, const GlobalOptions& global) {
   ev->add_option("--set", ea->sets, "NAME=VALUE: w_d, w_p, w_s, w_r, m, s, d_max, cnp_period");
   ev->add_flag("--normalize-weights", ea->normalize, "scale the four weights to sum to 1 (for tuners that draw them freely)");
   ev->add_option("--objective", ea->objective, "a metric, or metric:weight,...")->capture_default_str();
-  ev->add_option("--allocator", ea->allocator, "the allocator")->capture_default_str();
+  ev->add_option("--allocator", ea->allocator, "the allocator:" + allocators_help())->capture_default_str();
   ev->add_option("--config", ea->config, "a study configuration file")->check(CLI::ExistingFile);
   ev->callback([ea, &global] { run_eval_study(*ea, data_dir(global), std::cout, std::cerr); });
 }

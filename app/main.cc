@@ -31,7 +31,13 @@ int main(int argc, char** argv) {
   try {
     root.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return root.exit(e);
+    // --help and --version end here too, with their text and exit code 0
+    if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return root.exit(e);
+    // a command that printed its own errors and asks for this exit code
+    if (dynamic_cast<const CLI::RuntimeError*>(&e) != nullptr) return e.get_exit_code();
+    // a command line that cannot be run: one line, exit code 2 (bad input is 1)
+    std::cerr << "dta: error: " << dta::app::usage_error_line(root, e) << "\n";
+    return 2;
   } catch (const dta::Error& e) {
     std::cerr << "dta: error: " << e.what() << "\n";
     return 1;

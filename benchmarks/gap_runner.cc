@@ -161,7 +161,7 @@ GapStudy run_gap_study(const GapStudySpec& spec, const CapabilityData& data) {
   GapStudy study;
   study.profit = bo.oracle.model.profit;
   study.allocators = spec.allocators;
-  if (study.allocators.empty()) throw Error("gap: --allocators is empty");
+  if (study.allocators.empty()) throw Error("gap: --allocator is empty");
   std::vector<AllocatorColumn> columns;
   for (const std::string& n : study.allocators) columns.push_back(parse_column(n));
 

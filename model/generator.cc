@@ -329,7 +329,7 @@ GeneratorOptions generator_options_of(const GenerateFlags& a) {
                   std::to_string(a.positional.size()) + " values)");
     }
     if (!tasks.empty() || !robots.empty() || !caps.empty() || central) {
-      throw Error("generate: give either the positional form or --tasks/--robots/--caps/--central, not both");
+      throw Error("generate: give either the positional form or --tasks/--robots/--family/--central, not both");
     }
     tasks = a.positional[0];
     robots = a.positional[1];
@@ -339,7 +339,7 @@ GeneratorOptions generator_options_of(const GenerateFlags& a) {
   }
   if (tasks.empty()) tasks = "1,2,5,10,25,50,100";
   if (robots.empty()) robots = "1,2,5,10";
-  if (caps.empty()) throw Error("generate: --caps is required (BOMB or another capability, ANY, MULTI)");
+  if (caps.empty()) throw Error("generate: --family is required (BOMB or another capability, ANY, MULTI)");
   GeneratorOptions o;
   o.task_counts = parse_count_list(tasks, "tasks");
   o.robot_counts = parse_count_list(robots, "robots");

@@ -90,7 +90,7 @@ struct GeneratorOptions {
 };
 
 // The values of `dta generate`'s flags as given: the study's positional form TASKS ROBOTS CAPS
-// CENTRAL(0|1), or --tasks, --robots, --caps and --central (empty: not given), never both.
+// CENTRAL(0|1), or --tasks, --robots, --family and --central (empty: not given), never both.
 struct GenerateFlags {
   std::vector<std::string> positional;
   std::string tasks;   // default 1,2,5,10,25,50,100

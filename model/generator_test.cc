@@ -333,7 +333,7 @@ TEST(GeneratorOptionsOf, ReadsThePositionalFormOrTheFlagsButNotBoth) {
   f.caps.clear();
   EXPECT_THROW(generator_options_of(f), Error);  // CENTRAL is 0 or 1
   GenerateFlags named;
-  EXPECT_THROW(generator_options_of(named), Error);  // --caps is required
+  EXPECT_THROW(generator_options_of(named), Error);  // --family is required
   named.caps = "MULTI";
   named.area = "100x50";
   const GeneratorOptions n = generator_options_of(named);

@@ -40,7 +40,7 @@ ParamAssignment parse_assignment(std::string_view text) {
   const std::string value(text.substr(eq + 1));
   ParamAssignment a;
   try {
-    a.param = lookup_name(tuned_params(), name, "parameter", LookupHints{.suggest = true});
+    a.param = lookup_name(tuned_params(), name, "parameter", LookupHints{.also = {}, .suggest = true});
   } catch (const Error& e) {
     throw Error("--set " + std::string(text) + ": " + e.what());
   }

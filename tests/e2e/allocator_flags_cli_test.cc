@@ -486,7 +486,6 @@ TEST(AllocatorFlagsCli, BenchTakesTheFlags) {
 // ---------------------------------------------------------------------------------------------
 // bad values
 
-constexpr const char* kHint = "Run with --help for more information.";
 
 // one bad value of one flag
 struct Bad {
@@ -527,18 +526,14 @@ std::vector<Command> commands(const std::string& dir) {
   };
 }
 
-// non-zero exit (no signal), nothing on standard output, one error line (CLI11 may add its hint)
-// and the folder of the command's outputs left empty
+// exit code 1 or 2, nothing on standard output, one "dta: error:" line and the folder of the
+// command's outputs left empty
 void expect_clean_error(const CommandResult& r, const std::string& dir) {
-  EXPECT_NE(0, r.exit_code) << r.err;
-  EXPECT_LT(r.exit_code, 128) << r.err;
+  EXPECT_TRUE(r.exit_code == 1 || r.exit_code == 2) << r.err;
   EXPECT_EQ("", r.out);
   const std::vector<std::string> err = lines(r.err);
-  ASSERT_FALSE(err.empty()) << "no error message";
-  EXPECT_LE(err.size(), 2u) << r.err;
-  if (err.size() == 2) {
-    EXPECT_EQ(kHint, err[1]) << r.err;
-  }
+  ASSERT_EQ(1u, err.size()) << r.err;
+  EXPECT_EQ(0u, err[0].rfind("dta: error: ", 0)) << r.err;
   for (const char* bad : {"terminate called", "internal error", "Usage:", "what():"}) {
     EXPECT_EQ(std::string::npos, r.err.find(bad)) << r.err;
   }

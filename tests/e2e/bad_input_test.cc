@@ -1,8 +1,8 @@
 // Bad input everywhere: every subcommand of the real `dta` binary with unknown flags, missing
 // files, folders where files are expected, unreadable files, out-of-range numbers, empty inputs
-// and a full disk. Each case must end with a non-zero exit and a clear one-line error on stderr
-// (CLI11's parse errors may add their one-line "Run with --help" hint), never a crash, a stack
-// trace, a help dump or a file left at the output path.
+// and a full disk. Each case must end with exit code 2 (a command line that cannot be run) or 1
+// (bad input) and one error line "dta: error: ..." on stderr, never a crash, a stack trace, a
+// help dump or a file left at the output path.
 //
 // The unreadable file is /proc/self/mem: the tests run as root, so chmod 000 stops nothing, but
 // reading /proc/self/mem from offset 0 fails with EIO for every user (the first page of the
@@ -36,7 +36,7 @@ struct Case {
 };
 
 constexpr const char* kUnreadable = "/proc/self/mem";
-constexpr const char* kHint = "Run with --help for more information.";
+constexpr const char* kPrefix = "dta: error: ";
 
 std::vector<std::string> lines(const std::string& text) {
   std::vector<std::string> out;
@@ -121,14 +121,14 @@ std::vector<Case> cases() {
   add("utility time out of range", {"utility", "--scenario", good, "--robot", "0", "--time", "-3"});
 
   // generate / bench / merge
-  add("generate unknown flag", {"generate", "--caps", "ANY", "--bogus"});
-  add("generate count zero", {"generate", "--caps", "ANY", "--count", "0", "--out", out}, out);
-  add("generate negative tasks", {"generate", "--caps", "ANY", "--tasks", "-1", "--out", out}, out);
-  add("generate empty task list", {"generate", "--caps", "ANY", "--tasks", "", "--out", out}, out);
-  add("generate unknown family", {"generate", "--caps", "NOPE", "--out", out}, out);
-  add("generate out under a file", {"generate", "--caps", "ANY", "--tasks", "1", "--robots", "1", "--count", "1",
+  add("generate unknown flag", {"generate", "--family", "ANY", "--bogus"});
+  add("generate count zero", {"generate", "--family", "ANY", "--count", "0", "--out", out}, out);
+  add("generate negative tasks", {"generate", "--family", "ANY", "--tasks", "-1", "--out", out}, out);
+  add("generate empty task list", {"generate", "--family", "ANY", "--tasks", "", "--out", out}, out);
+  add("generate unknown family", {"generate", "--family", "NOPE", "--out", out}, out);
+  add("generate out under a file", {"generate", "--family", "ANY", "--tasks", "1", "--robots", "1", "--count", "1",
                                     "--out", nested});
-  add("generate out to full disk", {"generate", "--caps", "ANY", "--tasks", "1", "--robots", "1", "--count", "1",
+  add("generate out to full disk", {"generate", "--family", "ANY", "--tasks", "1", "--robots", "1", "--count", "1",
                                     "--out", "/dev/full"});
   add("bench unknown flag", {"bench", "comparison", "--bogus"});
   add("bench unknown suite", {"bench", "nope", "--out", out}, out);
@@ -222,7 +222,7 @@ std::vector<Case> cases() {
   // negative seeds: CLI11 alone reads -1 into an unsigned seed as 2^64 - 1
   add("run seed negative", {"run", good, "--seed", "-1", "--out", out + ".csv"}, out + ".csv");
   add("utility seed negative", {"utility", "--scenario", good, "--robot", "0", "--time", "1", "--seed", "-1"});
-  add("generate seed negative", {"generate", "--caps", "ANY", "--seed", "-1", "--out", out}, out);
+  add("generate seed negative", {"generate", "--family", "ANY", "--seed", "-1", "--out", out}, out);
   add("bench seed negative", {"bench", "comparison", "--seed", "-1", "--out", out}, out);
   add("gap seed negative", {"gap", "--family", "ANY", "--seed", "-1", "--no-lp", "--out", out}, out);
   add("hardness reduce seed negative", {"hardness", "reduce", "--seed", "-3", "--out", out}, out);
@@ -258,16 +258,12 @@ TEST_P(BadInput, ClearOneLineErrorNonZeroExitNoOutputFile) {
   std::vector<std::string> args;
   for (const std::string& a : c.args) args.push_back(replace_all(replace_all(a, "{D}", d), "{I}", inputs()));
   const auto r = run_dta(args);
-  EXPECT_NE(0, r.exit_code) << r.err;
-  EXPECT_LT(r.exit_code, 128) << "killed by a signal: " << r.err;
-  // one line, or CLI11's one line plus its hint
+  EXPECT_TRUE(r.exit_code == 1 || r.exit_code == 2) << r.err;
+  // one line, in one style
   const std::vector<std::string> err = lines(r.err);
-  ASSERT_FALSE(err.empty()) << "no error message";
-  EXPECT_LE(err.size(), 2u) << r.err;
-  if (err.size() == 2) {
-    EXPECT_EQ(kHint, err[1]) << r.err;
-  }
-  EXPECT_FALSE(err[0].empty());
+  ASSERT_EQ(1u, err.size()) << r.err;
+  EXPECT_EQ(0u, err[0].rfind(kPrefix, 0)) << r.err;
+  EXPECT_GT(err[0].size(), std::string(kPrefix).size());
   for (const char* bad : {"terminate called", "internal error", "Usage:", "what():", "Aborted", "filesystem error"}) {
     EXPECT_EQ(std::string::npos, r.err.find(bad)) << r.err;
   }
@@ -287,11 +283,58 @@ std::string case_name(const ::testing::TestParamInfo<Case>& info) {
 
 INSTANTIATE_TEST_SUITE_P(EveryCommand, BadInput, ::testing::ValuesIn(cases()), case_name);
 
+// A command line that cannot run is one "dta: error:" line and exit code 2: an unknown
+// subcommand or flag names the nearest known one, a missing subcommand lists them, and each
+// points to the help of the command it reached. Bad input read by the program is exit code 1;
+// --help and --version still print their text and exit 0.
+TEST(UsageErrors, OneLineNamingTheNearestKnownWordAndTheHelp) {
+  const std::string good = inputs() + "/good.txt";
+  struct Usage {
+    std::vector<std::string> args;
+    std::string line;  // the whole of standard error
+  };
+  const std::vector<Usage> cases = {
+      {{"generat"}, "dta: error: unknown subcommand 'generat' of `dta` (valid: scenario, solve, instance, generate, bench, "
+                    "merge, tune, eval, run, verify, utility, oracle, gap, hardness, plot, replay); did you mean "
+                    "'generate'? (see `dta --help`)"},
+      {{"hardness", "grwth"}, "dta: error: unknown subcommand 'grwth' of `dta hardness` (valid: reduce, growth, "
+                              "online); did you mean 'growth'? (see `dta hardness --help`)"},
+      {{"run", good, "--alocator", "uf"},
+       "dta: error: unknown flag '--alocator' of `dta run`; did you mean '--allocator'? (see `dta run --help`)"},
+      {{"run", good, "--frobnicate=3"}, "dta: error: unknown flag '--frobnicate' of `dta run` (see `dta run --help`)"},
+      {{}, "dta: error: `dta` needs a subcommand: scenario, solve, instance, generate, bench, merge, tune, eval, run, "
+           "verify, utility, oracle, gap, hardness, plot, replay (see `dta --help`)"},
+      {{"hardness"}, "dta: error: `dta hardness` needs a subcommand: reduce, growth, online (see `dta hardness --help`)"},
+  };
+  for (const Usage& c : cases) {
+    const auto r = run_dta(c.args);
+    EXPECT_EQ(2, r.exit_code) << r;
+    EXPECT_EQ(c.line + "\n", r.err) << r;
+    EXPECT_EQ("", r.out) << r;
+  }
+  // a file CLI11 checks for is a usage error, one the program reads a bad-input error
+  auto r = run_dta({"oracle", inputs() + "/none.txt"});
+  EXPECT_EQ(2, r.exit_code) << r;
+  EXPECT_EQ(0u, r.err.rfind("dta: error: ", 0)) << r;
+  EXPECT_NE(std::string::npos, r.err.find("none.txt")) << r;
+  r = run_dta({"run", inputs() + "/none.txt"});
+  EXPECT_EQ(1, r.exit_code) << r;
+  EXPECT_EQ(0u, r.err.rfind("dta: error: ", 0)) << r;
+  r = run_dta({"run", "--help"});
+  EXPECT_EQ(0, r.exit_code) << r;
+  EXPECT_NE(std::string::npos, r.out.find("Usage:")) << r;
+  r = run_dta({"--version"});
+  EXPECT_EQ(0, r.exit_code) << r;
+  EXPECT_EQ(0u, r.out.rfind("dta ", 0)) << r;
+}
+
 // the negative seed's message names the flag and the value
 TEST(BadInputSeed, NegativeSeedNamesTheFlagAndTheValue) {
   const auto r = run_dta({"bench", "comparison", "--seed", "-1", "--out", temp_dir() + "/out"});
-  EXPECT_EQ(105, r.exit_code) << r.err;  // CLI11's ValidationError
-  EXPECT_EQ("--seed: must be a non-negative integer, got '-1'", lines(r.err).at(0)) << r.err;
+  EXPECT_EQ(2, r.exit_code) << r.err;  // a value CLI11 rejects: a usage error
+  EXPECT_EQ("dta: error: --seed: must be a non-negative integer, got '-1' (see `dta bench --help`)",
+            lines(r.err).at(0))
+      << r.err;
 }
 
 // an empty value is an error naming the flag, for optional numbers (which CLI11 would leave
@@ -315,13 +358,13 @@ TEST(BadInputEmptyValue, EveryKindOfOptionRejectsAnEmptyValue) {
       {{"run", good, "--threads", "", "--out", out}, "--threads" + empty},
       {{"solve", "kp", inputs() + "/kp.txt", "--time-limit", ""}, "--time-limit" + empty},
       {{"oracle", good, "--node-limit", ""}, "--node-limit" + empty},
-      {{"generate", "--caps", "ANY", "--tasks", "", "--out", out}, "--tasks" + empty},
+      {{"generate", "--family", "ANY", "--tasks", "", "--out", out}, "--tasks" + empty},
   };
   for (const auto& [args, message] : cases) {
     SCOPED_TRACE(message);
     const auto r = run_dta(args);
-    EXPECT_EQ(105, r.exit_code) << r.err;  // CLI11's ValidationError
-    EXPECT_EQ(message, lines(r.err).at(0)) << r.err;
+    EXPECT_EQ(2, r.exit_code) << r.err;  // a value CLI11 rejects: a usage error
+    EXPECT_EQ(0u, lines(r.err).at(0).rfind(kPrefix + message + " (see `dta ", 0)) << r.err;
     EXPECT_EQ("", r.out);
     EXPECT_FALSE(std::filesystem::exists(out));
   }

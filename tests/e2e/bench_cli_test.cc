@@ -32,7 +32,7 @@ TEST(GenerateCli, PositionalAndFlagFormsWriteTheSameFiles) {
   CommandResult r1 = run_dta({"generate", "1,2,5", "1,2", "BOMB", "0", "--count", "3", "--out", a});
   ASSERT_EQ(0, r1.exit_code) << r1.err;
   EXPECT_NE(r1.out.find("wrote 18 scenarios"), std::string::npos) << r1.out;
-  CommandResult r2 = run_dta({"generate", "--tasks", "1,2,5", "--robots", "1,2", "--caps", "BOMB", "--count", "3", "--out", b});
+  CommandResult r2 = run_dta({"generate", "--tasks", "1,2,5", "--robots", "1,2", "--family", "BOMB", "--count", "3", "--out", b});
   ASSERT_EQ(0, r2.exit_code) << r2.err;
   auto fa = folder(a), fb = folder(b);
   EXPECT_EQ(fa, fb);
@@ -47,13 +47,13 @@ TEST(GenerateCli, PositionalAndFlagFormsWriteTheSameFiles) {
 TEST(GenerateCli, CentralMultiAreaAndSeeds) {
   const std::string a = temp_dir() + "/a", b = temp_dir() + "/b", c = temp_dir() + "/c";
   ASSERT_EQ(0, run_dta({"generate", "2", "3", "MULTI", "1", "--count", "2", "--seed", "9", "--out", a}).exit_code);
-  ASSERT_EQ(0, run_dta({"generate", "--tasks", "2", "--robots", "3", "--caps", "MULTI", "--central", "--count", "2",
+  ASSERT_EQ(0, run_dta({"generate", "--tasks", "2", "--robots", "3", "--family", "MULTI", "--central", "--count", "2",
                         "--seed", "9", "--out", b}).exit_code);
   EXPECT_EQ(folder(a), folder(b));
   const std::string s = read_file(a + "/multi_central_t2_r3_i000_s9.txt");
   EXPECT_NE(s.find("pt<400.0, 300.0>"), std::string::npos) << s;
   // another seed, other contents; a larger area is written into the files
-  ASSERT_EQ(0, run_dta({"generate", "--tasks", "2", "--robots", "3", "--caps", "ANY", "--count", "1", "--seed", "10",
+  ASSERT_EQ(0, run_dta({"generate", "--tasks", "2", "--robots", "3", "--family", "ANY", "--count", "1", "--seed", "10",
                         "--area", "2000x1000", "--out", c}).exit_code);
   EXPECT_EQ(0u, read_file(c + "/any_t2_r3_i000_s10.txt").find("area<2000"));
 }
@@ -68,9 +68,9 @@ TEST(GenerateCli, BadInputIsAClearError) {
   r = run_dta({"generate", "1", "1", "ANY", "2", "--out", temp_dir()});
   EXPECT_EQ(1, r.exit_code);
   EXPECT_NE(r.err.find("CENTRAL must be 0 or 1"), std::string::npos) << r.err;
-  r = run_dta({"generate", "1", "1", "ANY", "0", "--caps", "ANY", "--out", temp_dir()});
+  r = run_dta({"generate", "1", "1", "ANY", "0", "--family", "ANY", "--out", temp_dir()});
   EXPECT_EQ(1, r.exit_code);
-  r = run_dta({"generate", "--caps", "ANY", "--area", "800by600", "--out", temp_dir()});
+  r = run_dta({"generate", "--family", "ANY", "--area", "800by600", "--out", temp_dir()});
   EXPECT_EQ(1, r.exit_code);
   EXPECT_NE(r.err.find("WIDTHxHEIGHT"), std::string::npos) << r.err;
 }
@@ -136,7 +136,7 @@ TEST(BenchCli, ShardsMergedEqualOneProcess) {
 
 TEST(BenchCli, ScenariosFromAFolderGiveTheRunsOfGeneration) {
   const std::string root = temp_dir();
-  ASSERT_EQ(0, run_dta({"generate", "--caps", "BOMB", "--count", "1", "--out", root + "/scen"}).exit_code);
+  ASSERT_EQ(0, run_dta({"generate", "--family", "BOMB", "--count", "1", "--out", root + "/scen"}).exit_code);
   ASSERT_EQ(0, run_dta({"bench", "knapsack", "--scenarios", root + "/scen", "--out", root + "/files", "--quiet"}).exit_code);
   ASSERT_EQ(0, run_dta({"bench", "knapsack", "--scenarios-per-set", "1", "--out", root + "/gen", "--quiet"}).exit_code);
   // the same scenarios (same seeds, same family) read back from text give the same rows

@@ -106,7 +106,7 @@ TEST(IdsCli, RunOutputsAreTheSameModuloTheRenaming) {
   const std::string a = temp_dir() + "/a", b = temp_dir() + "/b";
   std::vector<std::string> files_a, files_b;
   const std::string generated = temp_dir();
-  const auto gen = run_dta({"generate", "--caps", "MULTI", "--tasks", "15", "--robots", "4", "--count", "1", "--seed", "3",
+  const auto gen = run_dta({"generate", "--family", "MULTI", "--tasks", "15", "--robots", "4", "--count", "1", "--seed", "3",
                             "--out", generated});
   ASSERT_EQ(0, gen.exit_code) << gen;
   std::vector<std::pair<std::string, std::string>> texts = {
@@ -210,7 +210,7 @@ TEST(IdsCli, UtilityOracleAndReplayNameTheFilesIds) {
   const auto o = run_dta({"oracle", dir + "/sparse.txt", "--oracle", "route"});
   ASSERT_EQ(0, o.exit_code) << o;
   EXPECT_EQ(0u, o.out.rfind("UAV<0>: T<3> T<7>\nUAV<1>:\nUAV<40>:\nobjective: 2 (count, 2 of 3 tasks)\n", 0)) << o.out;
-  const auto oj = run_dta({"oracle", dir + "/sparse.txt", "--oracle", "route", "--json"});
+  const auto oj = run_dta({"oracle", dir + "/sparse.txt", "--oracle", "route", "--format", "json"});
   ASSERT_EQ(0, oj.exit_code) << oj;
   const nlohmann::json j = nlohmann::json::parse(oj.out);
   EXPECT_EQ((std::vector<int>{0, 1, 40}), j["robots"].get<std::vector<int>>());

@@ -35,6 +35,8 @@ TEST(OracleCli, ExactAndRoutePlansOfTheChain) {
   const CommandResult pj = run_dta({"oracle", kOracleFiles + "chain.txt", "--oracle", "route", "--endurance", "120",
                                     "--profit", "priority", "--json"});
   ASSERT_EQ(0, pj.exit_code) << pj.err;
+  // --json is the old spelling of --format json: it still works, with a note
+  EXPECT_EQ("dta: note: --json is deprecated; use --format json\n", pj.err);
   const nlohmann::json j = nlohmann::json::parse(pj.out);
   EXPECT_EQ(60 / 1 + 60 / 2, j["objective"].get<int>());
   EXPECT_EQ("optimal", j["status"].get<std::string>());

@@ -187,7 +187,7 @@ std::vector<std::vector<std::string>> data_rows(const std::string& path) {
 TEST(PlotCli, GapChartOfARealGapRunHoldsItsPerFamilyMeans) {
   const std::string dir = temp_dir();
   const auto g = run_dta({"gap", "--family", "ANY", "--tasks", "2,5", "--robots", "1,2", "--count", "3", "--no-lp",
-                          "--threads", "1", "--allocators", "uf,rs,cnp", "--out", dir + "/gap"});
+                          "--threads", "1", "--allocator", "uf,rs,cnp", "--out", dir + "/gap"});
   ASSERT_EQ(0, g.exit_code) << g.err;
   const auto r = run_dta({"plot", dir + "/gap"});
   ASSERT_EQ(0, r.exit_code) << r.err;

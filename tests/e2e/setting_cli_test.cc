@@ -116,7 +116,7 @@ TEST(SettingCli, TunedConfigTravelsThroughEveryCommand) {
 
   // dta bench on the two files: runs.csv
   const std::string set_dir = dir + "/set";
-  ASSERT_EQ(0, run_dta({"generate", "--caps", "ANY", "--tasks", "20", "--robots", "3", "--count", "2", "--seed", "5",
+  ASSERT_EQ(0, run_dta({"generate", "--family", "ANY", "--tasks", "20", "--robots", "3", "--count", "2", "--seed", "5",
                         "--out", set_dir})
                    .exit_code);
   int bench_count = 0;
@@ -152,7 +152,7 @@ TEST(SettingCli, TunedConfigTravelsThroughEveryCommand) {
   int gap_count = 0;
   auto gap_out = [&](std::vector<std::string> extra) {
     const std::string out = dir + "/gap" + std::to_string(gap_count++);
-    std::vector<std::string> args = {"gap", s1, s2, "--allocators", "uf,ks-firstfit", "--no-lp", "--out", out};
+    std::vector<std::string> args = {"gap", s1, s2, "--allocator", "uf,ks-firstfit", "--no-lp", "--out", out};
     args.insert(args.end(), extra.begin(), extra.end());
     const CommandResult c = run_dta(args);
     EXPECT_EQ(0, c.exit_code) << c;
@@ -167,7 +167,7 @@ TEST(SettingCli, TunedConfigTravelsThroughEveryCommand) {
 
   // dta oracle: the plan of the exact oracle
   auto oracle_out = [&](std::vector<std::string> extra) {
-    std::vector<std::string> args = {"oracle", s1, "--oracle", "exact", "--json"};
+    std::vector<std::string> args = {"oracle", s1, "--oracle", "exact", "--format", "json"};
     args.insert(args.end(), extra.begin(), extra.end());
     const CommandResult c = run_dta(args);
     EXPECT_EQ(0, c.exit_code) << c;
@@ -280,6 +280,35 @@ TEST(SettingCli, OutputsNeverOverwriteInputsOrEachOther) {
   EXPECT_TRUE(fs::exists(out));
   r = run_dta({"run", s, "--out", "/dev/null", "--trace", "/dev/null"});
   EXPECT_EQ(0, r.exit_code) << r;
+}
+
+// One name per concept: the old spellings (generate --caps, gap --allocators, oracle --json)
+// give what the new ones give, with one note on standard error each; --threads 0 is one per core
+// on run as everywhere.
+TEST(SettingCli, OldSpellingsStillWorkWithANote) {
+  const std::string dir = temp_dir();
+  CommandResult now = run_dta({"generate", "--family", "MULTI", "--tasks", "5", "--robots", "2", "--count", "1",
+                               "--out", dir + "/new"});
+  CommandResult old = run_dta({"generate", "--caps", "MULTI", "--tasks", "5", "--robots", "2", "--count", "1",
+                               "--out", dir + "/old"});
+  ASSERT_EQ(0, now.exit_code) << now;
+  ASSERT_EQ(0, old.exit_code) << old;
+  EXPECT_EQ("", now.err);
+  EXPECT_EQ("dta: note: --caps is deprecated; use --family\n", old.err);
+  EXPECT_EQ(read_file(dir + "/new/manifest.csv"), read_file(dir + "/old/manifest.csv"));
+  const std::string s = scenario_file(dir, 21);
+  now = run_dta({"gap", s, "--allocator", "uf,cnp", "--no-lp"});
+  old = run_dta({"gap", s, "--allocators", "uf,cnp", "--no-lp"});
+  ASSERT_EQ(0, now.exit_code) << now;
+  EXPECT_EQ(now.out, old.out);
+  EXPECT_EQ("dta: note: --allocators is deprecated; use --allocator\n", old.err);
+  // the old spellings stay out of the help
+  const CommandResult help = run_dta({"gap", "--help"});
+  EXPECT_FALSE(has(help.out, "--allocators")) << help;
+  EXPECT_TRUE(has(help.out, "--allocator")) << help;
+  now = run_dta({"run", s, "--threads", "0"});
+  ASSERT_EQ(0, now.exit_code) << now;
+  EXPECT_EQ(now.out, run_dta({"run", s, "--threads", "1"}).out);
 }
 
 }  // namespace

@@ -26,9 +26,9 @@ cd "$work/set" || exit 1
 # the fixed set: the eight verification scenarios and eight generated ones (relative names, so
 # the hashed text does not depend on the folder)
 cp "$data"/verification/*.txt .
-run_cmd gen-any "$dta" generate --caps ANY --tasks 10,25 --robots 3 --count 2 --seed 11 --out any ||
+run_cmd gen-any "$dta" generate --family ANY --tasks 10,25 --robots 3 --count 2 --seed 11 --out any ||
   { fail "dta generate failed"; exit 1; }
-run_cmd gen-multi "$dta" generate --caps MULTI --tasks 10,25 --robots 3 --count 2 --seed 12 --out multi ||
+run_cmd gen-multi "$dta" generate --family MULTI --tasks 10,25 --robots 3 --count 2 --seed 12 --out multi ||
   { fail "dta generate failed"; exit 1; }
 set_files=(*.txt any/*.txt multi/*.txt)
 
