@@ -176,7 +176,7 @@ TEST(GapChart, DrawnFromAGapFolderWithItsNumbersInTheDataFile) {
 // ---- gap against tasks per robot ----
 
 // the gap.csv of a real run (build-gaps/app/dta at the commit of this test):
-//   dta gap --family ANY --tasks 2,4 --robots 1,2,4 --count 2 --allocators uf,rs,ks-route --no-lp --threads 1
+//   dta gap --family ANY --tasks 2,4 --robots 1,2,4 --count 2 --allocator uf,rs,ks-route --no-lp --threads 1
 // ks-route has no value on the 4-robot scenarios (beyond its 3-robot limit)
 constexpr const char* kRealGapCsv =
     "scenario,family,tasks,robots,index,central,profit,total,eligible,matching,mkp,mkp_proven,lp,route,bound,"
