@@ -8,6 +8,13 @@
 
 namespace dta {
 
+// v printed by snprintf with a format of one double conversion (the forms below)
+inline std::string printf_number(const char* format, double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
+
 // the shortest text that reads back to exactly v (std::to_chars): files, canonical forms
 inline std::string shortest_number(double v) {
   char buf[64];
@@ -16,32 +23,16 @@ inline std::string shortest_number(double v) {
 
 // 17 significant digits ("%.17g"): reads back exactly by strtod, in C's spelling (logs,
 // fingerprints, error messages that quote a value)
-inline std::string number_17g(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
+inline std::string number_17g(double v) { return printf_number("%.17g", v); }
 
 // 12 significant digits ("%.12g"): the run CSV rows, traces and tables people read
-inline std::string number_12g(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.12g", v);
-  return buf;
-}
+inline std::string number_12g(double v) { return printf_number("%.12g", v); }
 
 // 6 significant digits ("%.6g"): a value quoted in a message, such as weights that do not sum
 // to 1 (0.50+0.15+0.16+0.16 prints 0.97)
-inline std::string number_6g(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
+inline std::string number_6g(double v) { return printf_number("%.6g", v); }
 
 // C's default ("%g"): a limit or a setting as people write it (1e+15, 0.001, 166.67)
-inline std::string number_g(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
+inline std::string number_g(double v) { return printf_number("%g", v); }
 
 }  // namespace dta
