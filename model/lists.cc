@@ -2,11 +2,21 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <string_view>
 
 #include "model/error.h"
 
 namespace dta {
+
+double parse_finite_number(const std::string& text, const std::string& what) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v)) {
+    throw Error(what + ": '" + text + "' is not a finite number");
+  }
+  return v;
+}
 
 std::vector<int> parse_count_list(const std::string& text, const std::string& what) {
   std::vector<int> out;

@@ -30,6 +30,10 @@ inline std::string join_names(const std::vector<std::string>& names) {
 
 // "1,2,5,10" -> {1, 2, 5, 10}: the task, robot, item or knapsack counts of a generated set,
 // each a positive integer up to 10^6; throws dta::Error naming `what` (the flag) and the item
+// A finite number in strtod's forms ("1e2", "0x10" too); throws dta::Error "WHAT: 'text' is not
+// a finite number", `what` naming the flag.
+double parse_finite_number(const std::string& text, const std::string& what);
+
 std::vector<int> parse_count_list(const std::string& text, const std::string& what);
 
 // "800x600" (or "800X600") -> Area{800, 600}: finite positive numbers; throws dta::Error naming --area

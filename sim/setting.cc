@@ -1,9 +1,9 @@
 #include "sim/setting.h"
 
 #include <cmath>
-#include <cstdlib>
 
 #include "model/error.h"
+#include "model/lists.h"
 
 namespace dta {
 
@@ -44,12 +44,7 @@ ParamAssignment parse_assignment(std::string_view text) {
   } catch (const Error& e) {
     throw Error("--set " + std::string(text) + ": " + e.what());
   }
-  // strtod's forms ("1e2", "0x10" too), finite
-  char* end = nullptr;
-  a.value = std::strtod(value.c_str(), &end);
-  if (value.empty() || end != value.c_str() + value.size() || !std::isfinite(a.value)) {
-    throw Error("--set " + name + ": '" + value + "' is not a finite number");
-  }
+  a.value = parse_finite_number(value, "--set " + name);
   if (a.param == TunedParam::CnpPeriod && (a.value < 1 || a.value > 1e9 || a.value != std::floor(a.value))) {
     throw Error("--set cnp_period: must be a positive integer, got '" + value + "'");
   }

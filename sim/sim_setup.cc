@@ -20,7 +20,7 @@ void apply_config(const StudyConfig& config, SimOptions& options) {
 
 void apply_sets(const std::vector<std::string>& sets, bool normalize_weights, SimOptions& options) {
   for (const std::string& text : sets) apply_set(options, text);
-  if (normalize_weights && options.utility.weights.sum() != 1.0) options.utility.weights = options.utility.weights.normalized();
+  if (normalize_weights) options.utility.weights = options.utility.weights.normalized();
 }
 
 SimSetup read_sim_setup(const SimSetupFlags& f, std::ostream& err) {

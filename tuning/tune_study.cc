@@ -22,16 +22,6 @@ namespace dta {
 
 namespace {
 
-// strtod's forms ("1e2", "0x10" too), finite; `what` names the flag in the error
-double to_double(const std::string& text, const std::string& what) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v)) {
-    throw Error(what + ": '" + text + "' is not a finite number");
-  }
-  return v;
-}
-
 // the simulator options and area of a --config file (or the defaults), and a note of its source
 struct BaseConfig {
   StudyConfig file;  // the configuration as read (the defaults without --config)
@@ -104,8 +94,8 @@ void apply_bound(ParamSpace& space, const std::string& text) {
     throw Error("--bound '" + text + "': the form is NAME=LO:HI, e.g. m=0:500");
   }
   const TunedParam p = parse_tuned_param(text.substr(0, eq));
-  const ParamBounds b{to_double(text.substr(eq + 1, colon - eq - 1), "--bound " + text),
-                      to_double(text.substr(colon + 1), "--bound " + text)};
+  const ParamBounds b{parse_finite_number(text.substr(eq + 1, colon - eq - 1), "--bound " + text),
+                      parse_finite_number(text.substr(colon + 1), "--bound " + text)};
   switch (p) {
     case TunedParam::SigmoidM: space.m_bounds = b; break;
     case TunedParam::SigmoidS: space.s_bounds = b; break;
