@@ -22,6 +22,13 @@ void add_setting_flags(CLI::App* cmd, SimSetupFlags& f) {
                 "scale the four weights (after --config and --set) to sum to 1");
 }
 
+std::vector<NamedPath> scenario_inputs(const std::vector<std::string>& scenarios, const SimSetupFlags& setting) {
+  std::vector<NamedPath> inputs;
+  for (const std::string& file : scenarios) inputs.push_back({"the scenario file", file});
+  if (!setting.config.empty()) inputs.push_back({"the configuration", setting.config});
+  return inputs;
+}
+
 void deprecation_note(const std::string& old_name, const std::string& new_name) {
   std::cerr << "dta: note: " << old_name << " is deprecated; use " << new_name << "\n";
 }

@@ -5,9 +5,11 @@
 
 #include <CLI/CLI.hpp>
 #include <string>
+#include <vector>
 
 #include "app/commands.h"
 #include "model/capability_data.h"
+#include "model/file_io.h"
 #include "sim/sim_setup.h"
 
 namespace dta::app {
@@ -16,6 +18,10 @@ namespace dta::app {
 // NAME=VALUE (repeatable; sim/setting.h), --normalize-weights. They apply in the order of
 // sim/sim_setup.h: the file, the assignments, the normalisation, then the command's own flags.
 void add_setting_flags(CLI::App* cmd, SimSetupFlags& f);
+
+// The inputs of a command that reads scenario files under a setting, as check_distinct_files
+// (model/file_io.h) names them: each scenario file, and the --config file if one is given.
+std::vector<NamedPath> scenario_inputs(const std::vector<std::string>& scenarios, const SimSetupFlags& setting);
 
 // "dta: note: OLD is deprecated; use NEW" on standard error
 void deprecation_note(const std::string& old_name, const std::string& new_name);

@@ -117,9 +117,7 @@ void add_oracle_commands(CLI::App& root, const GlobalOptions& global) {
     cmd->callback([a, &global] {
       const GapStudySpec spec = gap_spec_of(*a, std::cerr);
       if (!a->out.empty()) {
-        std::vector<NamedPath> inputs;
-        for (const std::string& file : spec.files) inputs.push_back({"the scenario file", file});
-        if (!a->model.setting.config.empty()) inputs.push_back({"the configuration", a->model.setting.config});
+        const std::vector<NamedPath> inputs = scenario_inputs(spec.files, a->model.setting);
         const std::filesystem::path dir(a->out);
         check_distinct_files(inputs, {{"--out's", (dir / "gap.csv").string()},
                                       {"--out's", (dir / "gap.json").string()},

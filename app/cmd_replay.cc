@@ -31,9 +31,7 @@ struct ReplayArgs {
 
 void run_replay(const ReplayArgs& a, const GlobalOptions& global) {
   const SimSetup setup = make_setup(a.sim);
-  std::vector<NamedPath> inputs = {{"the scenario file", a.scenario}};
-  if (!a.sim.setup.config.empty()) inputs.push_back({"the configuration", a.sim.setup.config});
-  check_distinct_files(inputs, {{"--out", a.out}});
+  check_distinct_files(scenario_inputs({a.scenario}, a.sim.setup), {{"--out", a.out}});
   const CapabilityData data = load_data(global);
   const Scenario scenario = read_scenario_file(a.scenario, setup.area);
   // --allocator, else the configuration's MobileRobotType, else UF alone (a page of all four is

@@ -38,10 +38,7 @@ void do_run(const RunFlags& f, const GlobalOptions& global) {
   spec.files = f.scenarios.empty() ? setup.scenarios_from_config : f.scenarios;
   if (spec.files.empty()) throw Error("no scenario: name scenario files, or a --config with ScenarioFileName.N keys");
   spec.allocators = choose_allocators(f.allocators, setup.allocators_from_config);
-  std::vector<NamedPath> inputs;
-  for (const std::string& file : spec.files) inputs.push_back({"the scenario file", file});
-  if (!f.sim.setup.config.empty()) inputs.push_back({"the configuration", f.sim.setup.config});
-  check_distinct_files(inputs, {{"--out", f.out}, {"--trace", f.trace}});
+  check_distinct_files(scenario_inputs(spec.files, f.sim.setup), {{"--out", f.out}, {"--trace", f.trace}});
   const CapabilityData data = load_data(global);
   spec.area = setup.area;
   spec.options = setup.options;
