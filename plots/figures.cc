@@ -38,6 +38,10 @@ bool is_growth_header(std::string_view line) {
 }
 constexpr std::string_view kTuneHeader = "eval,phase,label,";
 
+// the y axis of a percent (a gap): from 0, autoscaled but never past 100 (bars are drawn
+// within 0..100, so the axis need not make room above)
+constexpr const char* kPercentRange = "set yrange [0:*<100]\n";
+
 
 std::vector<std::string> split(const std::string& line) {
   std::vector<std::string> out;
@@ -367,7 +371,7 @@ Figure gap_figure(const GapChartData& data) {
     << "\n";
   c << "set xlabel \"scenario family\"\n";
   c << "set ylabel \"gap = (best bound - achieved) / best bound (%)\"\n";
-  c << "set yrange [0:*]\n";
+  c << kPercentRange;
   c << "set style data histograms\n";
   c << "set style histogram errorbars gap 2 lw 1\n";
   c << "set style fill solid 0.75 border -1\n";
@@ -413,7 +417,7 @@ Figure gap_ratio_figure(const GapRatioChartData& data) {
   c << "set ylabel \"gap = (best bound - achieved) / best bound (%)\"\n";
   c << "set logscale x\n";
   c << "set format x \"%g\"\n";
-  c << "set yrange [0:*]\n";
+  c << kPercentRange;
   // a little room on both sides of the ratios (log axis), not whole decades
   if (!data.ratios.empty()) {
     c << "set xrange [" << shortest_number(data.ratios.front() / 1.5) << ":" << shortest_number(data.ratios.back() * 1.5) << "]\n";
@@ -675,15 +679,28 @@ std::vector<Figure> tune_figures(const TuneTrace& trace) {
                                 "\neach evaluation's mean J over its pool, best so far, and the test-pool result")
       << "\n";
     c << "set xlabel \"evaluation (log order)\"\n";
-    c << "set ylabel " << gnuplot::quoted("objective J = " + trace.objective + " (mean over the pool's scenarios)") << "\n";
+    // J = % tasks complete (the objective alone, weight 1; docs/model.md#metrics): a percent,
+    // so the axis never goes past 100. J = communications (message counts): a log axis; a J
+    // of 0 or less cannot be shown there and is left out (a linear axis when no J is positive)
+    bool log_y = false;
+    if (trace.objective == "communications") {
+      log_y = rep.test_default > 0.0 || rep.test_picked > 0.0;
+      for (const TraceEvaluation& e : rep.evaluations) log_y = log_y || e.objective > 0.0;
+    }
+    c << "set ylabel "
+      << gnuplot::quoted("objective J = " + trace.objective + " (mean over the pool's scenarios" + (log_y ? ", log scale)" : ")"))
+      << "\n";
     c << "set key below box\n";
     c << "set xrange [-1:" << test_x + 2 << "]\n";
+    if (trace.objective == "pct_complete") c << "set yrange [*:*<100]\n";
+    if (log_y) c << "set logscale y\nset format y \"%g\"\n";
+    const std::string y = log_y ? "(column(2) > 0 ? column(2) : NaN)" : "2";
     c << "set arrow from " << last + 1 << ", graph 0 to " << last + 1 << ", graph 1 nohead dt 3 lc rgb \"#888888\"\n";
     c << "set label \"test\" at " << test_x << ", graph 0.96 center\n";
     c << "plot ";
     for (std::size_t b = 0; b < blocks.size(); ++b) {
       if (b > 0) c << ", \\\n     ";
-      c << file << " index " << b << " using 1:2 with " << blocks[b].style << " title " << gnuplot::quoted(blocks[b].title);
+      c << file << " index " << b << " using 1:" << y << " with " << blocks[b].style << " title " << gnuplot::quoted(blocks[b].title);
     }
     c << "\n";
     f.commands = c.str();

@@ -1,12 +1,15 @@
 // Charts of the other studies' outputs, drawn by gnuplot like the benchmark charts (plots.h):
 //   gap     `dta gap` / `dta hardness online` (gap.csv, online.csv): mean optimality gap per
 //           allocator and family, bars with their 95% Student t interval; and the same gap
-//           against tasks per robot (log x), one line per allocator;
+//           against tasks per robot (log x), one line per allocator; a percent, so y runs
+//           from 0 and autoscales no higher than 100 (intervals drawn within 0..100);
 //   growth  `dta hardness growth` (growth.csv): solver time and branch-and-bound nodes
 //           against n on log scales, one series per instance class (and solver, knapsack
 //           count m when the file has several);
 //   tune    `dta tune` (result.json, evaluations*.csv): the objective of every evaluation
-//           in log order, the best so far, and the test-pool result of the picked setting.
+//           in log order, the best so far, and the test-pool result of the picked setting;
+//           J = pct_complete autoscales no higher than 100, J = communications is on a log y
+//           axis (a J of 0 left out; linear when no J is positive).
 //
 //   dta::PlotOptions o;  o.out_dir = "gap-plots";
 //   dta::PlotReport r = dta::plot_input({"gap-out"}, dta::detect_plot_input("gap-out"), o);

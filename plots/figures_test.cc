@@ -274,6 +274,23 @@ TEST(GapRatioChart, DrawnBesideTheFamilyChartOnALogAxis) {
   EXPECT_THROW(gap_ratio_chart_data({no_robots}, {"z.csv"}), Error);
 }
 
+TEST(GapChart, ThePercentAxisStopsAt100) {
+  // a gap is a percent: both gap charts autoscale from 0 but never past 100, whatever the data
+  // (an interval past 100 is drawn at 100; the growth charts are not percents)
+  const GapChartData d = gap_chart_data({gap_csv(gap_study())}, {"gap.csv"});
+  ASSERT_GT(*d.cells[0][1].ci_high, 100.0);  // rs on any: 25, 75, 0 %
+  for (const Figure& f : {gap_figure(d), gap_ratio_figure(gap_ratio_chart_data({kRealGapCsv}, {"gap.csv"}))}) {
+    EXPECT_NE(std::string::npos, f.commands.find("\nset yrange [0:*<100]\n")) << f.commands;
+    EXPECT_EQ(std::string::npos, f.commands.find("set yrange [0:*]")) << f.commands;
+    EXPECT_NE(std::string::npos, f.commands.find("> 100 ? 100 :")) << f.commands;
+  }
+  for (const Figure& f : growth_figures(growth_chart_data(
+           "class,capacities,n,m,seed,status,value,upper_bound,nodes,seconds\nunc,sim,10,2,1,optimal,50,50,3,0.001\n",
+           "growth.csv"))) {
+    EXPECT_EQ(std::string::npos, f.commands.find("yrange")) << f.commands;
+  }
+}
+
 // ---- growth ----
 
 constexpr const char* kGrowthCsv =
@@ -450,6 +467,41 @@ TEST(TuneChart, TraceHoldsEveryEvaluationTheBestSoFarAndTheTestResult) {
   const std::string script = read_file_text(r.script);
   EXPECT_NE(std::string::npos, script.find("test pool: picked"));
   EXPECT_NE(std::string::npos, script.find("set xlabel \"evaluation (log order)\""));
+}
+
+TEST(TuneChart, PercentObjectivesStopAt100AndMessageCountsAreOnALogAxis) {
+  TuneTrace t;
+  t.algorithm = "cmaes";
+  TuneTrace::Repeat rep;
+  rep.evaluations = {{0, "reference", "default", 40.0}, {1, "search", "a", 0.0}, {2, "search", "b", 55.0}};
+  rep.test_default = 41.0;
+  rep.test_picked = 52.0;
+  t.repeats = {rep};
+  const auto commands = [&](const std::string& objective, bool maximize) {
+    t.objective = objective;
+    t.maximize = maximize;
+    return tune_figures(t).at(0).commands;
+  };
+  // % tasks complete: autoscaled, never past 100; a linear axis
+  const std::string pct = commands("pct_complete", true);
+  EXPECT_NE(std::string::npos, pct.find("\nset yrange [*:*<100]\n")) << pct;
+  EXPECT_EQ(std::string::npos, pct.find("logscale")) << pct;
+  // messages: a log axis, the J of 0 left out
+  const std::string msg = commands("communications", false);
+  EXPECT_NE(std::string::npos, msg.find("\nset logscale y\n")) << msg;
+  EXPECT_NE(std::string::npos, msg.find("using 1:(column(2) > 0 ? column(2) : NaN) with")) << msg;
+  EXPECT_NE(std::string::npos, msg.find("(mean over the pool's scenarios, log scale)")) << msg;
+  EXPECT_EQ(std::string::npos, msg.find("yrange")) << msg;
+  // other objectives (a weighted sum too): neither
+  for (const char* other : {"utility_achieved", "pct_complete:1,communications:0.001"}) {
+    const std::string c = commands(other, true);
+    EXPECT_EQ(std::string::npos, c.find("yrange")) << c;
+    EXPECT_EQ(std::string::npos, c.find("logscale")) << c;
+  }
+  // messages that are all 0: nothing for a log axis, so a linear one
+  for (TraceEvaluation& e : t.repeats[0].evaluations) e.objective = 0.0;
+  t.repeats[0].test_default = t.repeats[0].test_picked = 0.0;
+  EXPECT_EQ(std::string::npos, commands("communications", false).find("logscale"));
 }
 
 // ---- recognising the input ----

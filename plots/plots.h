@@ -10,6 +10,13 @@
 // series per robot count, one chart per variant). Each point is the mean over the runs of
 // that x value and series with its 95% Student t interval drawn as a band (sim/stats.h).
 // Runs where the metric is undefined (no completed task) are left out of the point.
+// The y axis of % tasks complete is 0..100 (a band reaching past either end is drawn to it;
+// the data file keeps the interval as computed). Communications are on a logarithmic y axis
+// from the power of ten at or below the smallest positive mean: a mean of 0 (every run of the
+// point sent nothing) cannot be shown there and is left out of the line (the data file keeps
+// it; the series' legend entry says so), and a band's lower end below the axis (a t interval often reaches below 0) is drawn to
+// the bottom edge; a chart whose means are all 0 keeps a linear axis. The other charts have a
+// linear y axis from 0.
 // Every chart has a data file NAME.dat (gnuplot blocks, one per series) and is drawn by one
 // generated script plots.gp; gnuplot is the only drawing code.
 #pragma once
@@ -92,6 +99,8 @@ struct Chart {
   std::string x_label;
   std::string y_label;
   bool log_x = true;               // tasks and difficulty span decades in the study
+  bool log_y = false;              // communications: message counts span decades (see gnuplot_script)
+  bool percent_y = false;          // % tasks complete: the y axis is 0..100
   std::vector<ChartSeriesData> series;  // series without any defined point are left out
 };
 
@@ -106,7 +115,7 @@ std::optional<double> chart_value(const BenchMeta& meta, const RunRow& row, Char
 // between blocks) of lines "x mean ci_low ci_high count undefined", '?' for an undefined value.
 std::string chart_data_text(const Chart& chart);
 // The gnuplot script drawing every chart of `charts` from its data file into the folder
-// it runs in (file names relative).
+// it runs in (file names relative); each chart sets its own y axis (range, linear or log).
 std::string gnuplot_script(const std::vector<Chart>& charts, const PlotOptions& options);
 
 struct PlotReport {

@@ -254,7 +254,101 @@ TEST(PlotResults, EveryChartIsDrawnFromTheAggregatedNumbers) {
   const std::string svg = read_file_text(rs.images[0]);
   EXPECT_NE(svg.find("width=\"900\""), std::string::npos);
   EXPECT_NE(svg.find("Communications vs number of tasks"), std::string::npos);
-  EXPECT_NE(svg.find("messages delivered (count)"), std::string::npos);
+  EXPECT_NE(svg.find("messages delivered (count, log scale)"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+// the commands of one chart in a generated script: from its "# STEM" line to the next chart's
+std::string script_block(const std::string& script, const std::string& stem) {
+  const std::size_t at = script.find("\n# " + stem + "\n");
+  if (at == std::string::npos) return {};
+  const std::size_t end = script.find("\n# ", at + 1);
+  return script.substr(at, end == std::string::npos ? std::string::npos : end - at);
+}
+
+bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+TEST(PlotScript, EachChartSetsItsYAxis) {
+  const SmallStudy s = small_study();
+  const auto charts = make_charts(s.meta, s.rows, all_chart_kinds());
+  // RS completes 4 of 5 tasks or all: a band past 100 % (80, 100, 100 per robot count)
+  bool band_past_100 = false;
+  for (const Chart& c : charts) {
+    EXPECT_EQ(c.kind.metric == ChartMetric::pct_complete, c.percent_y) << c.stem;
+    EXPECT_EQ(c.kind.metric == ChartMetric::communications, c.log_y) << c.stem;
+    if (c.percent_y) {
+      for (const ChartSeriesData& sd : c.series) {
+        for (const ChartPoint& p : sd.points) band_past_100 = band_past_100 || (p.ci_high && *p.ci_high > 100.0);
+      }
+    }
+  }
+  ASSERT_TRUE(band_past_100);
+  const std::string script = gnuplot_script(charts, PlotOptions{});
+  // no axis is set for all charts at once: each chart's block sets its own
+  EXPECT_FALSE(has(script.substr(0, script.find("\n# ")), "yrange"));
+  for (const Chart& c : charts) {
+    const std::string b = script_block(script, c.stem);
+    ASSERT_FALSE(b.empty()) << c.stem;
+    if (c.percent_y) {
+      // % complete: 0..100, the band drawn within it
+      EXPECT_TRUE(has(b, "\nset yrange [0:100]\n")) << b;
+      EXPECT_TRUE(has(b, "\nunset logscale y\n")) << b;
+      EXPECT_TRUE(has(b, "(column(4) > 100 ? 100 : column(4))")) << b;
+    } else if (c.log_y) {
+      // messages: the least mean is 10 x 2 tasks + 3 (i = 0, 1, 2 on average) = 23 (UF,
+      // homogeneous) or 24 (multi), so the axis starts at 10
+      EXPECT_TRUE(has(b, "\nset logscale y\n")) << b;
+      EXPECT_TRUE(has(b, "\nset yrange [10:*]\n")) << b;
+      EXPECT_TRUE(has(b, "set ylabel \"messages delivered (count, log scale)\"")) << b;
+      EXPECT_TRUE(has(b, "(column(3) < 10 ? 10 : column(3))")) << b;
+    } else {
+      EXPECT_TRUE(has(b, "\nset yrange [0:*]\n")) << b;
+      EXPECT_TRUE(has(b, "\nunset logscale y\n")) << b;
+      EXPECT_FALSE(has(b, "yrange [0:100]")) << b;
+    }
+  }
+}
+
+TEST(PlotScript, MeansOfNoMessageAreLeftOffTheLogAxis) {
+  // RS sends nothing in family multi: its means there are 0
+  SmallStudy s = small_study();
+  const std::size_t c_msg = col(s.meta, "messages");
+  for (RunRow& r : s.rows) {
+    if (r.family == 1 && r.variant == 1) r.values[c_msg] = 0.0;
+  }
+  const std::vector<ChartKind> kinds = {{ChartMetric::communications, ChartAxis::num_tasks, ChartSeries::allocator},
+                                        {ChartMetric::communications, ChartAxis::num_tasks, ChartSeries::robot_count}};
+  const auto charts = make_charts(s.meta, s.rows, kinds);
+  const std::string script = gnuplot_script(charts, PlotOptions{});
+  // UF and RS together: log axis from UF's least mean (24, so 10), RS's zeros left out of the
+  // line (NaN) and its band (0..0) drawn at the floor
+  const std::string both = script_block(script, "multi_communications_vs_tasks");
+  EXPECT_TRUE(has(both, "\nset logscale y\n")) << both;
+  EXPECT_TRUE(has(both, "\nset yrange [10:*]\n")) << both;
+  EXPECT_TRUE(has(both, "index 1 using 1:(column(2) > 0 ? column(2) : NaN) with linespoints")) << both;
+  // the legend says so
+  EXPECT_TRUE(has(both, "title \"RS (means of 0 not drawn)\"")) << both;
+  EXPECT_TRUE(has(both, "title \"UF\"")) << both;
+  // RS by robot count: every mean is 0, nothing to show on a log axis, so a linear one
+  const std::string rs = script_block(script, "multi_communications_vs_tasks_mr_RS");
+  EXPECT_TRUE(has(rs, "\nunset logscale y\n")) << rs;
+  EXPECT_TRUE(has(rs, "\nset yrange [0:*]\n")) << rs;
+  EXPECT_TRUE(has(rs, "set ylabel \"messages delivered (count)\"")) << rs;
+  // the data file keeps the zeros
+  const Chart* rs_chart = nullptr;
+  for (const Chart& c : charts) rs_chart = c.stem == "multi_communications_vs_tasks_mr_RS" ? &c : rs_chart;
+  ASSERT_NE(nullptr, rs_chart);
+  EXPECT_TRUE(has(chart_data_text(*rs_chart), "\n2 0 0 0 3 0\n")) << chart_data_text(*rs_chart);
+
+  // gnuplot draws both (a line with left-out points, a chart of zeros)
+  if (find_program("gnuplot").empty()) GTEST_SKIP() << "gnuplot is not installed (apt-get install gnuplot-nox)";
+  const std::string dir = write_study(s);
+  PlotOptions o;
+  o.out_dir = dir + "/plots";
+  o.methods = {"createCommunicationsVsNumTasksChart", "createCommunicationsVsNumTasksMRChart"};
+  const PlotReport r = plot_results(dir + "/results", o);
+  EXPECT_EQ(6u, r.images.size());
+  for (const std::string& img : r.images) EXPECT_GT(fs::file_size(img), 10000u) << img;
   fs::remove_all(dir);
 }
 
