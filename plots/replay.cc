@@ -1,12 +1,15 @@
 #include "plots/replay.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <string_view>
 
 #include "model/capability.h"
 #include "model/error.h"
+#include "model/format.h"
 
 namespace dta {
 
@@ -22,6 +25,30 @@ int caps_bits(CapabilitySet caps) {
 
 // tenths of a distance unit, as an integer
 long tenths(double v) { return std::lround(v * 10.0); }
+
+// The two palettes of the page, disjoint so that a message is never taken for a robot or task:
+// robots and tasks by their first capability (the first 7 colours of the common "tab10" set),
+// messages by type. The message colours were picked one by one from a grid of sRGB colours of
+// lightness 20..72 (visible as thin lines on the light canvas), each the farthest (CIE76
+// colour difference) from the capability colours, the page's other colours (background, grey
+// rings, black failed robots, the yellow flash, the energy ring's green and red) and the
+// message colours before it: each is at least 32 from every capability colour, 30 from the
+// other colours of the page and 29 from the other message colours (a difference of about 2
+// is just noticeable).
+constexpr std::array<std::string_view, kCapabilityCount> kCapabilityColours = {
+    "#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2"};
+constexpr std::array<std::string_view, kMessageTypeCount> kMessageColours = {
+    "#0000ff", "#ff22ff", "#666600", "#0022aa", "#22aa88", "#660044", "#ff0088", "#ff8888", "#aa66ff",
+    "#cc8844", "#2288ff", "#cc00aa", "#004400", "#880022", "#88aa66", "#aaaa00", "#aa00ff"};
+static_assert(std::none_of(kMessageColours.begin(), kMessageColours.end(), [](std::string_view c) { return c.empty(); }),
+              "kMessageColours needs a colour for every message type");
+
+template <std::size_t N>
+std::string json_colours(const std::array<std::string_view, N>& colours) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < N; ++i) s += (i ? ",\"" : "\"") + std::string(colours[i]) + "\"";
+  return s + "]";
+}
 
 // a JSON string (names only: escapes quotes, backslashes and control characters, and '<' so
 // the text cannot close the script element)
@@ -48,13 +75,10 @@ constexpr const char* kScript = R"JS(
   "use strict";
   window.addEventListener("error", function (e) { document.body.setAttribute("data-error", String(e.message)); });
   const D = JSON.parse(document.getElementById("replay-data").textContent);
-  const CAP_COLOURS = ["#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2"];
+  const CAP_COLOURS = D.capColours, MSG_COLOURS = D.msgColours;  // disjoint (see replay.cc)
   const K = { enters: 0, fails: 1, appears: 2, generated: 3, transmitted: 4, target: 5, cleared: 6, completed: 7, absent: 8, move: 9 };
   // messages: groups [cycle, type, from, to, count]; from/to a robot index, CENTRAL or MANY
   const CENTRAL = -1, MANY = -2, LIFE = D.msgLife, MAXDRAWN = D.msgMax;
-  const MSG_COLOURS = ["#e6194b", "#3cb44b", "#4363d8", "#f58231", "#911eb4", "#42d4f4", "#f032e6", "#9a6324",
-                       "#469990", "#800000", "#808000", "#000075", "#a9a9a9", "#bfef45", "#ffd8b1", "#dcbeff",
-                       "#ffe119", "#aaffc3", "#fabed4", "#000000"];  // one per message type (20 >= kMessageTypeCount)
   const nR = D.robots.length, nT = D.tasks.length;
   function firstCap(bits) { for (let i = 0; i < 7; ++i) if (bits & (1 << i)) return i; return 0; }
   const views = D.runs.map(function (run, ri) {
@@ -66,6 +90,8 @@ constexpr const char* kScript = R"JS(
     const scale = Math.min(1, 640 / D.area[0]);
     canvas.width = Math.round(D.area[0] * scale);
     canvas.height = Math.round(D.area[1] * scale);
+    canvas.setAttribute("data-scale-bar", D.scaleLabel);  // what the scale bar shows, and its length on screen
+    canvas.setAttribute("data-scale-bar-px", String(Math.round(D.scaleBar * scale)));
     const m = document.createElement("div");
     m.className = "metrics";
     m.id = "metrics-" + ri;
@@ -153,7 +179,7 @@ constexpr const char* kScript = R"JS(
       const o = i * 5, age = v.cycle - mg[o];
       if (age >= LIFE) break;
       const from = mg[o + 2], to = mg[o + 3], k = (age + 1) / LIFE;
-      ctx.strokeStyle = MSG_COLOURS[mg[o + 1] % MSG_COLOURS.length];
+      ctx.strokeStyle = MSG_COLOURS[mg[o + 1]];
       ctx.fillStyle = ctx.strokeStyle;
       ctx.globalAlpha = 1 - age / LIFE;
       ctx.beginPath();
@@ -179,6 +205,18 @@ constexpr const char* kScript = R"JS(
       ctx.strokeStyle = "rgba(255,200,0," + (1 - age / 15) + ")";
       ctx.beginPath(); ctx.arc(f[1] * s, f[2] * s, 6 + age, 0, 6.2832); ctx.stroke();
     }
+    // the scale bar, bottom left, over a light backing: D.scaleBar distance units (a round
+    // length, at most a fifth of the area's width) and its label
+    const bw = D.scaleBar * s, bx = 10, by = v.canvas.height - 10;
+    ctx.save();
+    ctx.font = "11px sans-serif";
+    const tw = ctx.measureText(D.scaleLabel).width;
+    ctx.fillStyle = "rgba(247,247,242,0.85)"; ctx.fillRect(bx - 4, by - 20, Math.max(bw, tw) + 8, 26);
+    ctx.strokeStyle = "#222"; ctx.lineWidth = 2;
+    ctx.beginPath(); ctx.moveTo(bx, by - 5); ctx.lineTo(bx, by); ctx.lineTo(bx + bw, by); ctx.lineTo(bx + bw, by - 5); ctx.stroke();
+    ctx.fillStyle = "#222";
+    ctx.fillText(D.scaleLabel, bx, by - 8);
+    ctx.restore();
     let fleet = 0;
     for (let r = 0; r < nR; ++r) fleet += v.dist[r];
     v.m.innerHTML = "";
@@ -224,7 +262,7 @@ constexpr const char* kScript = R"JS(
   for (const v of views) for (let i = 0; i < v.nm; ++i) seen.add(v.msg[i * 5 + 1]);
   for (const t of Array.from(seen).sort(function (a, b) { return a - b; })) {
     const sp = document.createElement("span"), sw = document.createElement("i");
-    sw.style.background = MSG_COLOURS[t % MSG_COLOURS.length];
+    sw.style.background = MSG_COLOURS[t];
     sp.appendChild(sw); sp.appendChild(document.createTextNode(D.msgTypes[t]));
     legend.appendChild(sp);
   }
@@ -245,9 +283,6 @@ constexpr const char* kScript = R"JS(
   }
 })();
 )JS";
-
-// the script's MSG_COLOURS has 20 entries
-static_assert(kMessageTypeCount <= 20, "add colours to MSG_COLOURS in the replay script");
 
 constexpr const char* kStyle = R"CSS(
 body { font: 14px sans-serif; margin: 12px; color: #222; }
@@ -294,6 +329,16 @@ std::vector<MessageGroup> group_messages(const std::vector<MessageEvent>& messag
   MessageGrouper g;
   for (const MessageEvent& m : messages) g.add(m);
   return g.groups();
+}
+
+double scale_bar_length(double width) {
+  if (!(width > 0.0) || !std::isfinite(width)) throw Error("replay: the area's width must be positive");
+  const double most = width / 5.0;
+  const double decade = std::pow(10.0, std::floor(std::log10(most)));
+  for (const double m : {5.0, 2.0}) {
+    if (m * decade <= most * (1.0 + 1e-12)) return m * decade;
+  }
+  return decade;
 }
 
 std::string replay_html(const Scenario& scenario, const std::vector<ReplayRun>& runs, double endurance) {
@@ -360,12 +405,14 @@ std::string replay_html(const Scenario& scenario, const std::vector<ReplayRun>& 
   for (int t = 0; t < kMessageTypeCount; ++t) {
     data += (t ? "," : "") + json_string(std::string(to_string(static_cast<MessageType>(t))));
   }
-  data += "]}";
+  data += "],\"capColours\":" + json_colours(kCapabilityColours) + ",\"msgColours\":" + json_colours(kMessageColours);
+  const double bar = scale_bar_length(scenario.area().width);
+  data += ",\"scaleBar\":" + shortest_number(bar) + ",\"scaleLabel\":" + json_string(shortest_number(bar) + " distance units");
+  data += "}";
 
   std::string legend;
   for (int i = 0; i < kCapabilityCount; ++i) {
-    static constexpr const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2"};
-    legend += "<span><i style=\"background:" + std::string(colours[i]) + "\"></i>" +
+    legend += "<span><i style=\"background:" + std::string(kCapabilityColours[static_cast<std::size_t>(i)]) + "\"></i>" +
               std::string(file_name(kAllCapabilities[static_cast<std::size_t>(i)])) + "</span>";
   }
   std::string names;

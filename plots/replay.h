@@ -7,10 +7,12 @@
 //
 // The page draws each run on a canvas: the area, robots (colour of their first capability,
 // ring = remaining energy, line to their current target), tasks (radius by priority, colour
-// of their first required capability; hollow once completed), a flash at each completion;
+// of their first required capability; hollow once completed), a flash at each completion, a
+// scale bar in the bottom left corner (scale_bar_length distance units, labelled);
 // a time slider, play/pause and speed; counts so far, messages included. Each message is drawn
-// for a few cycles from the cycle it is delivered in, coloured by type (see MessageGroup); at
-// most kMaxDrawnMessages groups a frame, the most recent first. `#t=CYCLE` in the URL opens at
+// for a few cycles from the cycle it is delivered in, coloured by type (see MessageGroup) from
+// a palette disjoint from the capability colours (both are in the page's data, capColours and
+// msgColours); at most kMaxDrawnMessages groups a frame, the most recent first. `#t=CYCLE` in the URL opens at
 // that cycle. Events are encoded as one flat integer array per run (6 numbers an event,
 // positions in tenths) and messages grouped as another (5 numbers a group), so 200 robots x
 // 2,000 tasks stay some megabytes a run (UF about 10, CNP's 98 million deliveries about 12) and
@@ -68,6 +70,11 @@ struct ReplayRun {
   Metrics metrics;                    // its final metrics (the message total is checked against them)
   std::vector<MessageGroup> messages; // every delivery, grouped (MessageGrouper), in order
 };
+
+// The length of the page's scale bar in distance units: the largest 1, 2 or 5 x 10^k not over
+// a fifth of the area's width (800 -> 100, 1000 -> 200, 30 -> 5); throws dta::Error when the
+// width is not positive.
+double scale_bar_length(double width);
 
 // The page; throws dta::Error when `runs` is empty, endurance is not positive, or the trace or
 // a message names a robot or task that is not in the scenario.

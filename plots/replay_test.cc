@@ -3,13 +3,17 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <array>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <regex>
 #include <string>
+#include <vector>
 
 #include "model/capability_data.h"
 #include "model/error.h"
+#include "model/format.h"
 #include "model/generator.h"
 #include "plots/plots.h"
 #include "sim/allocator.h"
@@ -79,6 +83,92 @@ TEST(Replay, PageIsSelfContained) {
   EXPECT_NE(std::string::npos, html.find("<script type=\"application/json\" id=\"replay-data\">"));
   EXPECT_THROW(replay_html(s, {}, 1500.0), Error);
   EXPECT_THROW(replay_html(s, {replay_of(s, AllocatorKind::Utility)}, 0.0), Error);
+}
+
+// the "#rrggbb" strings of the JSON array named `key` in the page's data (empty when absent)
+std::vector<std::string> colours_of(const std::string& html, const std::string& key) {
+  const std::size_t at = html.find("\"" + key + "\":[");
+  if (at == std::string::npos) return {};
+  const std::size_t end = html.find(']', at);
+  const std::string list = html.substr(at, end - at);
+  std::vector<std::string> out;
+  const std::regex re("\"(#[0-9a-f]{6})\"");
+  for (auto it = std::sregex_iterator(list.begin(), list.end(), re); it != std::sregex_iterator(); ++it) out.push_back((*it)[1]);
+  return out;
+}
+
+// CIE L*a*b* (D65) of an sRGB "#rrggbb"
+std::array<double, 3> lab_of(const std::string& hex) {
+  double rgb[3];
+  for (int i = 0; i < 3; ++i) {
+    const double c = std::stoi(hex.substr(1 + 2 * static_cast<std::size_t>(i), 2), nullptr, 16) / 255.0;
+    rgb[i] = c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+  }
+  const double x = (0.4124 * rgb[0] + 0.3576 * rgb[1] + 0.1805 * rgb[2]) / 0.95047;
+  const double y = 0.2126 * rgb[0] + 0.7152 * rgb[1] + 0.0722 * rgb[2];
+  const double z = (0.0193 * rgb[0] + 0.1192 * rgb[1] + 0.9505 * rgb[2]) / 1.08883;
+  const auto f = [](double t) { return t > 0.008856 ? std::cbrt(t) : 7.787 * t + 16.0 / 116.0; };
+  return {116.0 * f(y) - 16.0, 500.0 * (f(x) - f(y)), 200.0 * (f(y) - f(z))};
+}
+
+// the CIE76 colour difference (about 2 is just noticeable)
+double colour_difference(const std::string& a, const std::string& b) {
+  const auto p = lab_of(a), q = lab_of(b);
+  return std::hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]);
+}
+
+TEST(Replay, MessageColoursAreDisjointFromCapabilityColours) {
+  const Scenario s = any_scenario(20, 4);
+  const std::string html = replay_html(s, {replay_of(s, AllocatorKind::Utility)}, SimOptions{}.endurance);
+  const std::vector<std::string> caps = colours_of(html, "capColours"), msgs = colours_of(html, "msgColours");
+  ASSERT_EQ(static_cast<std::size_t>(kCapabilityCount), caps.size());
+  ASSERT_EQ(static_cast<std::size_t>(kMessageTypeCount), msgs.size());  // one per type, none reused
+  // disjoint, and far apart: no message looks like a robot or task (the old palettes had a
+  // message green 9 from the capability green)
+  for (const std::string& m : msgs) {
+    for (const std::string& c : caps) {
+      EXPECT_NE(m, c);
+      EXPECT_GE(colour_difference(m, c), 30.0) << m << " vs " << c;
+    }
+  }
+  // and distinct within each palette
+  for (const std::vector<std::string>* palette : {&caps, &msgs}) {
+    for (std::size_t i = 0; i < palette->size(); ++i) {
+      for (std::size_t j = i + 1; j < palette->size(); ++j) {
+        EXPECT_GE(colour_difference((*palette)[i], (*palette)[j]), 25.0) << (*palette)[i] << " vs " << (*palette)[j];
+      }
+    }
+  }
+  // the script draws with these palettes (no other list of colours), and the capability
+  // legend shows the capability colours in order
+  EXPECT_NE(std::string::npos, html.find("CAP_COLOURS = D.capColours, MSG_COLOURS = D.msgColours"));
+  EXPECT_EQ(std::string::npos, html.find("_COLOURS = [\""));
+  std::size_t at = html.find("capability colours: ");
+  ASSERT_NE(std::string::npos, at);
+  for (const std::string& c : caps) {
+    at = html.find("<i style=\"background:" + c + "\"></i>", at);
+    EXPECT_NE(std::string::npos, at) << c;
+  }
+}
+
+TEST(Replay, AScaleBarOfARoundLength) {
+  // the largest 1, 2 or 5 x 10^k not over a fifth of the width
+  EXPECT_DOUBLE_EQ(100.0, scale_bar_length(800.0));
+  EXPECT_DOUBLE_EQ(200.0, scale_bar_length(1000.0));
+  EXPECT_DOUBLE_EQ(100.0, scale_bar_length(999.0));
+  EXPECT_DOUBLE_EQ(500.0, scale_bar_length(2500.0));
+  EXPECT_DOUBLE_EQ(5.0, scale_bar_length(30.0));
+  EXPECT_DOUBLE_EQ(1.0, scale_bar_length(9.0));
+  EXPECT_NEAR(0.1, scale_bar_length(0.5), 1e-15);
+  EXPECT_THROW(scale_bar_length(0.0), Error);
+  // the page carries the length and its label and draws them on every canvas
+  const Scenario s = any_scenario(20, 4);
+  const std::string html = replay_html(s, {replay_of(s, AllocatorKind::Utility)}, SimOptions{}.endurance);
+  const std::string length = shortest_number(scale_bar_length(s.area().width));
+  EXPECT_NE(std::string::npos, html.find("\"scaleBar\":" + length + ",\"scaleLabel\":\"" + length + " distance units\""))
+      << s.area().width;
+  EXPECT_NE(std::string::npos, html.find("ctx.fillText(D.scaleLabel"));
+  EXPECT_NE(std::string::npos, html.find("ctx.lineTo(bx + bw, by)"));
 }
 
 MessageEvent delivery(int cycle, MessageType type, Address from, Address to, int task) {
@@ -249,6 +339,18 @@ TEST(Replay, ChromiumRendersAndTheSliderMovesTheState) {
   EXPECT_GT(std::stoi(drawn.substr(std::string("message groups drawn: ").size())), 0) << drawn;
   // the legend names the message types of the runs (UF announces tasks)
   EXPECT_NE(std::string::npos, shots[0].dom.find("task_announce"));
+  // each canvas has the scale bar: its label, and its length on screen in pixels
+  const double scale = std::min(1.0, 640.0 / s.area().width);
+  const double bar = scale_bar_length(s.area().width);
+  const std::string scale_attrs = "data-scale-bar=\"" + shortest_number(bar) + " distance units\" data-scale-bar-px=\"" +
+                                  std::to_string(std::lround(bar * scale)) + "\"";
+  for (std::size_t at = 0, canvases = 0; canvases < 2; ++canvases) {
+    at = shots[0].dom.find("<canvas", at);
+    ASSERT_NE(std::string::npos, at);
+    EXPECT_NE(std::string::npos, shots[0].dom.substr(at, shots[0].dom.find('>', at) - at).find(scale_attrs))
+        << shots[0].dom.substr(at, 200);
+    ++at;
+  }
 
   // screenshots at two times differ and are real images
   std::vector<std::string> pngs;
