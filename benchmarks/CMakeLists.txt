@@ -8,6 +8,7 @@ add_library(dta_benchmarks
   gap_runner.cc
   hardness_runner.cc
   run_batch.cc
+  result_schema.cc
 )
 target_include_directories(dta_benchmarks PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dta_benchmarks PUBLIC dta_sim PRIVATE nlohmann_json::nlohmann_json dta_build_flags)

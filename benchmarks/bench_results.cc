@@ -19,19 +19,8 @@ using ojson = nlohmann::ordered_json;
 
 namespace {
 
-std::vector<std::string_view> split(std::string_view line, char sep) {
-  std::vector<std::string_view> out;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t pos = line.find(sep, start);
-    if (pos == std::string_view::npos) {
-      out.push_back(line.substr(start));
-      return out;
-    }
-    out.push_back(line.substr(start, pos - start));
-    start = pos + 1;
-  }
-}
+// bench.json's format; 2: runs.csv in the result schema of docs/model.md#result-schema
+const char* const kBenchFormat = "dta-bench-2";
 
 template <typename T>
 bool parse_number(std::string_view s, T& out) {
@@ -141,9 +130,18 @@ void BenchMeta::validate() const {
     check_name("variant", v);
     if (!seen.insert("v:" + v).second) throw Error("bench " + suite + ": variant '" + v + "' twice");
   }
+  if (allocators.size() != variants.size()) {
+    throw Error("bench " + suite + ": " + std::to_string(variants.size()) + " variants but " +
+                std::to_string(allocators.size()) + " allocators");
+  }
+  for (const std::string& a : allocators) check_name("allocator", a);
+  for (std::string_view k : kBenchKeyColumns) seen.insert("m:" + std::string(k));
+  for (std::string_view k : kRunKeyColumns) seen.insert("m:" + std::string(k));
   for (const MetricColumn& m : metrics) {
     check_name("metric", m.name);
-    if (!seen.insert("m:" + m.name).second) throw Error("bench " + suite + ": metric '" + m.name + "' twice");
+    if (!seen.insert("m:" + m.name).second) {
+      throw Error("bench " + suite + ": metric '" + m.name + "' twice, or named like a key column");
+    }
     if (m.decimals < 0 || m.decimals > 12) throw Error("bench " + suite + ": metric '" + m.name + "': decimals out of 0..12");
   }
 }
@@ -151,64 +149,49 @@ void BenchMeta::validate() const {
 // ---- rows ----
 
 std::string csv_header(const BenchMeta& meta) {
-  std::string h = "job,family,tasks,robots,index,scenario_seed,variant";
-  for (const MetricColumn& m : meta.metrics) h += "," + m.name;
-  return h;
+  std::string h;
+  for (std::string_view k : kBenchKeyColumns) h += std::string(k) + ",";
+  return h + run_columns_header(meta.metrics);
 }
 
 std::string format_row(const BenchMeta& meta, const RunRow& row) {
-  std::string s;
-  s.reserve(64 + 20 * row.values.size());
-  s += std::to_string(row.job);
+  std::string s = std::to_string(row.job);
   s += ',';
   s += meta.families[row.family].name;
-  s += ',';
-  s += std::to_string(row.tasks);
-  s += ',';
-  s += std::to_string(row.robots);
   s += ',';
   s += std::to_string(row.index);
   s += ',';
   s += std::to_string(row.scenario_seed);
   s += ',';
   s += meta.variants[row.variant];
-  for (const auto& v : row.values) {
-    s += ',';
-    if (v) s += shortest_number(*v);
-  }
+  s += ',';
+  s += format_run_fields(row.run, row.values);
   return s;
 }
 
 RunRow parse_row(const BenchMeta& meta, std::string_view line, const std::string& where) {
-  const std::vector<std::string_view> f = split(line, ',');
-  const std::size_t expected = 7 + meta.metrics.size();
+  const std::vector<std::string> f = split_csv_line(line, where);
+  const std::size_t expected = kBenchKeyColumns.size() + kRunKeyColumns.size() + meta.metrics.size();
   if (f.size() != expected) {
     throw Error(where + ": expected " + std::to_string(expected) + " fields, found " + std::to_string(f.size()));
   }
   RunRow r;
-  auto bad = [&](const char* what, std::string_view v) {
-    return Error(where + ": " + what + " '" + std::string(v) + "' is not valid");
-  };
+  auto bad = [&](const char* what, const std::string& v) { return Error(where + ": " + what + " '" + v + "' is not valid"); };
   if (!parse_number(f[0], r.job) || r.job >= meta.jobs()) throw bad("job", f[0]);
   auto fam = std::find_if(meta.families.begin(), meta.families.end(),
                           [&](const BenchFamily& x) { return x.name == f[1]; });
   if (fam == meta.families.end()) throw bad("family", f[1]);
   r.family = static_cast<std::size_t>(fam - meta.families.begin());
-  if (!parse_number(f[2], r.tasks)) throw bad("tasks", f[2]);
-  if (!parse_number(f[3], r.robots)) throw bad("robots", f[3]);
-  if (!parse_number(f[4], r.index)) throw bad("index", f[4]);
-  if (!parse_number(f[5], r.scenario_seed)) throw bad("scenario_seed", f[5]);
-  auto var = std::find(meta.variants.begin(), meta.variants.end(), f[6]);
-  if (var == meta.variants.end()) throw bad("variant", f[6]);
+  if (!parse_number(f[2], r.index)) throw bad("index", f[2]);
+  if (!parse_number(f[3], r.scenario_seed)) throw bad("scenario_seed", f[3]);
+  auto var = std::find(meta.variants.begin(), meta.variants.end(), f[4]);
+  if (var == meta.variants.end()) throw bad("variant", f[4]);
   r.variant = static_cast<std::size_t>(var - meta.variants.begin());
-  if (r.job % meta.variants.size() != r.variant) throw Error(where + ": job " + std::string(f[0]) + " is not of variant " + std::string(f[6]));
-  r.values.resize(meta.metrics.size());
-  for (std::size_t m = 0; m < meta.metrics.size(); ++m) {
-    const std::string_view v = f[7 + m];
-    if (v.empty()) continue;
-    double x = 0.0;
-    if (!parse_number(v, x)) throw bad(meta.metrics[m].name.c_str(), v);
-    r.values[m] = x;
+  if (r.job % meta.variants.size() != r.variant) throw Error(where + ": job " + f[0] + " is not of variant " + f[4]);
+  parse_run_fields(f, kBenchKeyColumns.size(), meta.metrics, r.run, r.values, where);
+  if (r.run.allocator != meta.allocators[r.variant]) {
+    throw Error(where + ": allocator '" + r.run.allocator + "' is not variant " + f[4] + "'s (" +
+                meta.allocators[r.variant] + ")");
   }
   return r;
 }
@@ -217,7 +200,7 @@ RunRow parse_row(const BenchMeta& meta, std::string_view line, const std::string
 
 std::string meta_to_json(const BenchMeta& meta, const Shard& shard, std::size_t rows) {
   ojson j;
-  j["format"] = "dta-bench-1";
+  j["format"] = kBenchFormat;
   j["suite"] = meta.suite;
   j["title"] = meta.title;
   j["fingerprint"] = meta.fingerprint;
@@ -229,6 +212,7 @@ std::string meta_to_json(const BenchMeta& meta, const Shard& shard, std::size_t 
   for (const BenchFamily& f : meta.families) fams.push_back({{"name", f.name}, {"label", f.label}});
   j["families"] = fams;
   j["variants"] = meta.variants;
+  j["allocators"] = meta.allocators;
   ojson ms = ojson::array();
   for (const MetricColumn& m : meta.metrics) {
     ms.push_back({{"name", m.name}, {"label", m.label}, {"decimals", m.decimals}, {"per_task", m.per_task}});
@@ -244,7 +228,12 @@ std::string meta_to_json(const BenchMeta& meta, const Shard& shard, std::size_t 
 std::pair<BenchMeta, Shard> meta_from_json(std::string_view text, const std::string& where) {
   try {
     const ojson j = ojson::parse(text);
-    if (j.at("format").get<std::string>() != "dta-bench-1") throw Error(where + ": not a dta bench.json (format)");
+    const std::string format = j.at("format").get<std::string>();
+    if (format == "dta-bench-1") {
+      throw Error("written by an older dta (format dta-bench-1, before the result schema of docs/model.md#result-schema); "
+                  "run the study again into a new folder");
+    }
+    if (format != kBenchFormat) throw Error("not a dta bench.json (format '" + format + "')");
     BenchMeta m;
     m.suite = j.at("suite").get<std::string>();
     m.title = j.at("title").get<std::string>();
@@ -252,6 +241,7 @@ std::pair<BenchMeta, Shard> meta_from_json(std::string_view text, const std::str
     m.scenarios = j.at("scenarios").get<std::size_t>();
     for (const auto& f : j.at("families")) m.families.push_back({f.at("name").get<std::string>(), f.at("label").get<std::string>()});
     m.variants = j.at("variants").get<std::vector<std::string>>();
+    m.allocators = j.at("allocators").get<std::vector<std::string>>();
     for (const auto& c : j.at("metrics")) {
       m.metrics.push_back({c.at("name").get<std::string>(), c.at("label").get<std::string>(), c.at("decimals").get<int>(),
                            c.at("per_task").get<bool>()});
@@ -293,10 +283,10 @@ BenchOutputs make_outputs(const BenchMeta& meta, const std::vector<RunRow>& rows
     const RunRow& r = rows[i];
     overall[r.variant].push_back(i);
     by_family[r.family * nv + r.variant].push_back(i);
-    auto& members = by_set[{r.family, r.tasks, r.robots, r.variant}];
+    auto& members = by_set[{r.family, r.run.tasks, r.run.robots, r.variant}];
     if (members.empty() && std::find(family_sets[r.family].begin(), family_sets[r.family].end(),
-                                     std::pair{r.tasks, r.robots}) == family_sets[r.family].end()) {
-      family_sets[r.family].push_back({r.tasks, r.robots});
+                                     std::pair{r.run.tasks, r.run.robots}) == family_sets[r.family].end()) {
+      family_sets[r.family].push_back({r.run.tasks, r.run.robots});
     }
     members.push_back(i);
   }

@@ -11,6 +11,7 @@
 // Student t interval.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -19,6 +20,7 @@
 #include <utility>
 #include <vector>
 
+#include "benchmarks/result_schema.h"
 
 namespace dta {
 
@@ -34,13 +36,6 @@ struct Shard {
 Shard parse_shard(std::string_view text);
 std::string to_string(const Shard& shard);
 
-struct MetricColumn {
-  std::string name;      // CSV column and JSON key, e.g. "reactivity"
-  std::string label;     // heading in the family tables; empty: only in runs.csv and aggregates.json
-  int decimals = 2;      // digits after the point in tables
-  bool per_task = false; // undefined in runs without a completed task (docs/model.md#metrics)
-};
-
 struct BenchFamily {
   std::string name;   // in runs.csv and JSON, e.g. "homogeneous"
   std::string label;  // table title, e.g. "Homogeneous (BOMB)"
@@ -52,31 +47,36 @@ struct BenchMeta {
   std::string title;                   // one line for the top of tables.md
   std::vector<BenchFamily> families;   // in output order
   std::vector<std::string> variants;   // allocator and parameter variant names, in output order
+  std::vector<std::string> allocators; // per variant: its allocator's label, e.g. "UF" (the allocator column)
   std::vector<MetricColumn> metrics;   // the value columns of a row
   std::vector<std::pair<std::string, std::string>> settings;  // other inputs (seed, max cycles, config, ...)
   std::vector<std::string> notes;      // printed under the tables
   std::size_t scenarios = 0;           // number of scenarios; jobs = scenarios x variants
   std::string fingerprint;             // hash of the above and of the scenario list
-  // throws dta::Error: empty lists, names with a comma, quote or line break, duplicates
+  // throws dta::Error: empty lists, names with a comma, quote or line break, duplicates, a
+  // metric named like a key column, not one allocator per variant
   void validate() const;
   std::size_t jobs() const { return scenarios * variants.size(); }
 };
 
-// One run: a scenario with one variant.
+// One run: a scenario with one variant; the columns of runs.csv (docs/model.md#result-schema).
 struct RunRow {
-  std::size_t job = 0;            // scenario number x variants + variant
-  std::size_t family = 0;         // index into BenchMeta::families
-  int tasks = 0;
-  int robots = 0;
-  int index = 0;                  // scenario of its set
+  std::size_t job = 0;              // scenario number x variants + variant
+  std::size_t family = 0;           // index into BenchMeta::families
+  int index = 0;                    // scenario of its set
   std::uint64_t scenario_seed = 0;
-  std::size_t variant = 0;        // index into BenchMeta::variants
+  std::size_t variant = 0;          // index into BenchMeta::variants
+  RunKey run;                       // scenario, allocator (the variant's), run_seed, tasks, robots
   std::vector<std::optional<double>> values;  // one per metric column; nullopt: undefined
   friend bool operator==(const RunRow&, const RunRow&) = default;
 };
 
-// runs.csv: the header, and one row (no line break); numbers in shortest round-trip form,
-// undefined values as empty fields.
+// the bench's own key columns, before the run's (kRunKeyColumns) and the metrics
+inline constexpr std::array<std::string_view, 5> kBenchKeyColumns = {"job", "family", "index", "scenario_seed",
+                                                                    "variant"};
+
+// runs.csv: the header, and one row (no line break): the bench's keys, then the fields of
+// format_run_fields (the row of `dta run` for that scenario, allocator and run seed).
 std::string csv_header(const BenchMeta& meta);
 std::string format_row(const BenchMeta& meta, const RunRow& row);
 // Parses a row written by format_row; throws dta::Error naming `where` on anything else.

@@ -29,7 +29,8 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-const char* const kLogMagic = "#dta-bench-log 1 ";
+// 2: rows in the result schema of docs/model.md#result-schema
+const char* const kLogMagic = "#dta-bench-log 2 ";
 
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -131,8 +132,8 @@ HarnessReport run_bench(const BenchPlan& plan, const CapabilityData& data, const
     try {
       RunRow r = parse_row(meta, text, log_path + ":" + std::to_string(line_no));
       const PlannedScenario& s = plan.scenarios[r.job / nv];
-      if (r.family != s.family || r.tasks != s.tasks || r.robots != s.robots || r.index != s.index ||
-          r.scenario_seed != s.seed || slots[r.job]) {
+      if (r.family != s.family || r.run.tasks != s.tasks || r.run.robots != s.robots || r.index != s.index ||
+          r.scenario_seed != s.seed || r.run.scenario != s.name || r.run.run_seed != run_seed(s) || slots[r.job]) {
         return false;
       }
       slots[r.job] = std::move(r);
@@ -142,6 +143,10 @@ HarnessReport run_bench(const BenchPlan& plan, const CapabilityData& data, const
     }
   };
   const auto other_study = [&](std::string_view first_line) {
+    if (first_line.starts_with("#dta-bench-log ") && !first_line.starts_with(kLogMagic)) {
+      return log_path + ": written by an older dta (" + std::string(first_line.substr(0, 16)) +
+             "), before the result schema of docs/model.md#result-schema; use another --out or delete the folder";
+    }
     return log_path + ": this folder holds runs of another study (" + std::string(first_line.substr(0, 80)) +
            "); use another --out or delete the folder";
   };
@@ -209,8 +214,14 @@ HarnessReport run_bench(const BenchPlan& plan, const CapabilityData& data, const
       const Scenario scenario = make_scenario(plan, entry, data);
       const std::uint64_t seed = run_seed(entry);
       for (std::size_t v : g.variants) {
-        RunRow row{g.scenario * nv + v, entry.family, entry.tasks, entry.robots, entry.index, entry.seed, v,
-                   runner(scenario, v, seed)};
+        RunRow row{.job = g.scenario * nv + v,
+                   .family = entry.family,
+                   .index = entry.index,
+                   .scenario_seed = entry.seed,
+                   .variant = v,
+                   .run = {.scenario = entry.name, .allocator = meta.allocators[v], .run_seed = seed,
+                           .tasks = entry.tasks, .robots = entry.robots},
+                   .values = runner(scenario, v, seed)};
         if (row.values.size() != nm) {
           throw Error("bench " + meta.suite + ": the runner gave " + std::to_string(row.values.size()) +
                       " values for " + std::to_string(nm) + " metric columns");

@@ -36,6 +36,7 @@ struct PlannedScenario {
   int index = 0;           // scenario of its set
   std::uint64_t seed = 0;  // its own seed (derive_seed of the base seed and its key)
   std::string file;        // empty: generate; else the scenario file to read
+  std::string name;        // the scenario column of its rows (docs/model.md#result-schema)
 };
 
 struct BenchPlan {

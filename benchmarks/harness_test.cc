@@ -58,7 +58,8 @@ BenchPlan small_plan(std::uint64_t seed = 5) {
   plan.meta.title = "unit study";
   plan.meta.families = {{"homogeneous", "Homogeneous"}, {"any", "Any capability"}};
   plan.meta.variants = {"A", "B", "C"};
-  plan.meta.metrics = {{"first_appear", "first appear", 2, true}, {"robots", "robots", 0, false},
+  plan.meta.allocators = {"UF", "UF", "RS"};
+  plan.meta.metrics = {{"first_appear", "first appear", 2, true}, {"robot_count", "robots", 0, false},
                        {"mix", "", 3, false}};
   plan.meta.settings = {{"seed", std::to_string(seed)}};
   GeneratorFamily bomb;
@@ -70,7 +71,7 @@ BenchPlan small_plan(std::uint64_t seed = 5) {
       for (int r : {1, 2}) {
         for (int i = 0; i < 3; ++i) {
           ScenarioKey key{plan.generators[f], t, r, i};
-          plan.scenarios.push_back({f, t, r, i, scenario_seed(key, seed), ""});
+          plan.scenarios.push_back({f, t, r, i, scenario_seed(key, seed), "", scenario_file_name(key, seed)});
         }
       }
     }
@@ -117,7 +118,9 @@ TEST(Harness, WritesEveryOutputWithOneRowPerJob) {
   const std::string csv = slurp(tmp.path / "a" / "runs.csv");
   EXPECT_EQ(r.outputs.runs_csv, csv);
   EXPECT_EQ(r.jobs + 1, static_cast<std::size_t>(std::count(csv.begin(), csv.end(), '\n')));
-  EXPECT_EQ(0u, csv.find("job,family,tasks,robots,index,scenario_seed,variant,first_appear,robots,mix\n0,homogeneous,1,1,0,"));
+  EXPECT_EQ(0u, csv.find("job,family,index,scenario_seed,variant,scenario,allocator,run_seed,tasks,robots,"
+                         "first_appear,robot_count,mix\n0,homogeneous,0,"));
+  EXPECT_NE(csv.find(",A,bomb_t1_r1_i000_s5.txt,UF,"), std::string::npos) << csv.substr(0, 400);
   // the tables: one per family, the per-metric summaries and the identical-results note
   const std::string md = slurp(tmp.path / "a" / "tables.md");
   EXPECT_NE(md.find("## Homogeneous"), std::string::npos);
@@ -141,10 +144,10 @@ TEST(Harness, AggregatesAreTheStatisticsOfTheRows) {
   for (int k = 0; k < 12; ++k) robots.push_back(1.0);
   for (int k = 0; k < 12; ++k) robots.push_back(2.0);
   const Summary expected = summarize(robots);
-  EXPECT_DOUBLE_EQ(1.5, a.at("metrics").at("robots").at("mean").get<double>());
-  EXPECT_DOUBLE_EQ(*expected.sd, a.at("metrics").at("robots").at("sd").get<double>());
-  EXPECT_DOUBLE_EQ(*expected.ci_low(), a.at("metrics").at("robots").at("ci95_low").get<double>());
-  EXPECT_EQ(24, a.at("metrics").at("robots").at("count"));
+  EXPECT_DOUBLE_EQ(1.5, a.at("metrics").at("robot_count").at("mean").get<double>());
+  EXPECT_DOUBLE_EQ(*expected.sd, a.at("metrics").at("robot_count").at("sd").get<double>());
+  EXPECT_DOUBLE_EQ(*expected.ci_low(), a.at("metrics").at("robot_count").at("ci95_low").get<double>());
+  EXPECT_EQ(24, a.at("metrics").at("robot_count").at("count"));
   // variant C: first_appear is undefined on the 12 one-task scenarios, so 12 runs count
   const auto& c = agg.at("overall").at(2);
   EXPECT_EQ("C", c.at("variant"));
@@ -158,8 +161,8 @@ TEST(Harness, AggregatesAreTheStatisticsOfTheRows) {
   EXPECT_EQ(1, set0.at("tasks"));
   EXPECT_EQ(1, set0.at("robots"));
   EXPECT_EQ(3, set0.at("runs"));
-  EXPECT_DOUBLE_EQ(1.0, set0.at("metrics").at("robots").at("mean").get<double>());
-  EXPECT_DOUBLE_EQ(0.0, set0.at("metrics").at("robots").at("sd").get<double>());
+  EXPECT_DOUBLE_EQ(1.0, set0.at("metrics").at("robot_count").at("mean").get<double>());
+  EXPECT_DOUBLE_EQ(0.0, set0.at("metrics").at("robot_count").at("sd").get<double>());
 }
 
 TEST(Harness, OneAndTwoThreadsGiveTheSameBytes) {
@@ -223,6 +226,21 @@ TEST(Harness, RefusesAFolderOfAnotherStudy) {
   TempDir tmp;
   run_bench(small_plan(5), data(), fake_run, options_for(tmp.sub("a")));
   EXPECT_THROW(run_bench(small_plan(6), data(), fake_run, options_for(tmp.sub("a"))), Error);
+}
+
+// runs.log of the format before docs/model.md#result-schema: refused, saying why
+TEST(Harness, RefusesTheLogOfAnOlderFormat) {
+  TempDir tmp;
+  const BenchPlan plan = small_plan();
+  fs::create_directories(tmp.sub("old"));
+  spit(tmp.path / "old" / "runs.log", "#dta-bench-log 1 " + plan.meta.fingerprint +
+                                          "\n0,homogeneous,1,1,0,5,A,0.5,1,2,0123456789abcdef\n");
+  try {
+    run_bench(plan, data(), fake_run, options_for(tmp.sub("old")));
+    ADD_FAILURE() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("written by an older dta (#dta-bench-log 1)"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Harness, RefusesAFolderInUseByAnotherRun) {
@@ -293,14 +311,44 @@ TEST(Harness, ARunnerErrorKeepsTheFinishedRows) {
 
 TEST(BenchResults, RowsRoundTrip) {
   BenchPlan plan = small_plan();
-  RunRow row{7, 1, 3, 2, 1, 12345678901234567ULL, 1, {0.1, std::nullopt, 1e-300}};
+  RunRow row;
+  row.job = 7;
+  row.family = 1;
+  row.index = 1;
+  row.scenario_seed = 12345678901234567ULL;
+  row.variant = 1;
+  row.run.scenario = "a,\"b\".txt";  // quoted in the row
+  row.run.allocator = "UF";
+  row.run.run_seed = 42;
+  row.run.tasks = 3;
+  row.run.robots = 2;
+  row.values = {0.1, std::nullopt, 1e-300};
   const std::string line = format_row(plan.meta, row);
-  EXPECT_EQ("7,any,3,2,1,12345678901234567,B,0.1,,1e-300", line);
+  EXPECT_EQ("7,any,1,12345678901234567,B,\"a,\"\"b\"\".txt\",UF,42,3,2,0.1,,1e-300", line);
   EXPECT_EQ(row, parse_row(plan.meta, line, "here"));
-  EXPECT_THROW(parse_row(plan.meta, "7,any,3,2,1,5,B,0.1,", "here"), Error);   // a field short
-  EXPECT_THROW(parse_row(plan.meta, "7,none,3,2,1,5,B,0.1,,1", "here"), Error);  // unknown family
-  EXPECT_THROW(parse_row(plan.meta, "8,any,3,2,1,5,B,0.1,,1", "here"), Error);   // job of another variant
-  EXPECT_THROW(parse_row(plan.meta, "7,any,3,2,1,5,B,x,,1", "here"), Error);     // not a number
+  EXPECT_THROW(parse_row(plan.meta, "7,any,1,5,B,s,UF,42,3,2,0.1,", "here"), Error);    // a field short
+  EXPECT_THROW(parse_row(plan.meta, "7,none,1,5,B,s,UF,42,3,2,0.1,,1", "here"), Error);  // unknown family
+  EXPECT_THROW(parse_row(plan.meta, "8,any,1,5,B,s,UF,42,3,2,0.1,,1", "here"), Error);   // job of another variant
+  EXPECT_THROW(parse_row(plan.meta, "7,any,1,5,B,s,RS,42,3,2,0.1,,1", "here"), Error);   // not B's allocator
+  EXPECT_THROW(parse_row(plan.meta, "7,any,1,5,B,s,UF,42,3,2,x,,1", "here"), Error);     // not a number
+  EXPECT_THROW(parse_row(plan.meta, "7,any,1,5,B,\"s,UF,42,3,2,0.1,,1", "here"), Error); // a quote not closed
+}
+
+// bench.json of the format before docs/model.md#result-schema: refused, saying why
+TEST(BenchResults, RefusesTheDescriptionOfAnOlderFormat) {
+  const BenchPlan plan = small_plan();
+  std::string json = meta_to_json(plan.meta, Shard{}, 0);
+  EXPECT_EQ(plan.meta.allocators, meta_from_json(json, "bench.json").first.allocators);
+  const std::size_t at = json.find("\"dta-bench-2\"");
+  ASSERT_NE(at, std::string::npos) << json;
+  json.replace(at, 13, "\"dta-bench-1\"");
+  try {
+    meta_from_json(json, "old/bench.json");
+    ADD_FAILURE() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("old/bench.json: written by an older dta (format dta-bench-1"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(BenchResults, ShardText) {

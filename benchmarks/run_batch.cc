@@ -1,19 +1,21 @@
 #include "benchmarks/run_batch.h"
 
+#include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "benchmarks/result_schema.h"
 #include "model/format.h"
 #include "model/scenario.h"
+#include "sim/allocator_registry.h"
 #include "sim/parallel.h"
 
 namespace dta {
 
-namespace {
+using ojson = nlohmann::ordered_json;
 
-// an undefined metric is an empty field
-std::string number_or_empty(const std::optional<double>& v) { return v ? number_12g(*v) : std::string(); }
+namespace {
 
 // collects the event log of one run as CSV rows, robots and tasks by their file ids
 class CsvTrace final : public TraceSink {
@@ -36,66 +38,40 @@ class CsvTrace final : public TraceSink {
   const Scenario* scenario_ = nullptr;
 };
 
-// the CSV header: the metrics of docs/model.md#metrics, then the deliveries per message type
-std::string csv_header() {
-  std::string h =
-      "scenario,allocator,seed,tasks_total,tasks_completed,pct_complete,reactivity,distance_per_task,"
-      "fleet_distance_per_task,utility_achieved,fairness,messages,messages_dropped,cycles_run";
-  for (int t = 0; t < kMessageTypeCount; ++t) h += ",msg_" + std::string(to_string(static_cast<MessageType>(t)));
-  return h + ",messages_out_of_range\n";
+// a run's key (docs/model.md#result-schema)
+RunKey run_key(const std::string& file, const Scenario& s, AllocatorKind k, std::uint64_t seed) {
+  return RunKey{.scenario = file,
+                .allocator = std::string(allocator_info(k).label),
+                .run_seed = seed,
+                .tasks = static_cast<int>(s.tasks().size()),
+                .robots = static_cast<int>(s.robots().size())};
 }
 
-// a CSV field, quoted when it holds a comma, a quote or a line break
-std::string csv_quote(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
-
-// one run's CSV row; an undefined metric is an empty field
-std::string csv_row(const std::string& scenario, AllocatorKind k, std::uint64_t seed, const Metrics& m) {
-  std::string row = csv_quote(scenario) + "," + std::string(to_string(k)) + "," + std::to_string(seed) + "," +
-                    std::to_string(m.tasks_total) + "," + std::to_string(m.tasks_completed) + "," +
-                    number_or_empty(m.pct_complete) + "," + number_or_empty(m.reactivity) + "," + number_or_empty(m.distance_per_task) + "," +
-                    number_or_empty(m.fleet_distance_per_task) + "," + number_or_empty(m.utility_achieved) + "," + number_or_empty(m.fairness) + "," +
-                    std::to_string(m.messages) + "," + std::to_string(m.messages_dropped) + "," +
-                    std::to_string(m.cycles_run);
-  for (std::int64_t c : m.messages_by_type) row += "," + std::to_string(c);
-  return row + "," + std::to_string(m.messages_out_of_range) + "\n";
+// a value as JSON: null when undefined, an integer when it is one (counts), else the double
+ojson value_json(const std::optional<double>& v) {
+  if (!v) return nullptr;
+  if (std::trunc(*v) == *v && std::fabs(*v) < 9007199254740992.0) return static_cast<std::int64_t>(*v);
+  return *v;
 }
 
 template <typename T>
-nlohmann::json opt_json(const std::optional<T>& v) {
-  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+ojson opt_json(const std::optional<T>& v) {
+  return v ? ojson(*v) : ojson(nullptr);
 }
 
-// one run as a JSON object: the metrics, and every task's and robot's record (by file id)
-nlohmann::json run_json(const std::string& scenario, const Scenario& s, AllocatorKind k, std::uint64_t seed,
-                        const RunResult& r) {
-  const Metrics& m = r.metrics;
-  nlohmann::json j;
-  j["scenario"] = scenario;
-  j["allocator"] = std::string(to_string(k));
-  j["seed"] = seed;
-  j["tasks_total"] = m.tasks_total;
-  j["tasks_completed"] = m.tasks_completed;
-  j["pct_complete"] = opt_json(m.pct_complete);
-  j["reactivity"] = opt_json(m.reactivity);
-  j["distance_per_task"] = opt_json(m.distance_per_task);
-  j["fleet_distance_per_task"] = opt_json(m.fleet_distance_per_task);
-  j["utility_achieved"] = opt_json(m.utility_achieved);
-  j["fairness"] = opt_json(m.fairness);
-  j["messages"] = m.messages;
-  j["messages_dropped"] = m.messages_dropped;
-  j["messages_out_of_range"] = m.messages_out_of_range;
-  j["cycles_run"] = m.cycles_run;
-  nlohmann::json by_type = nlohmann::json::object();
-  for (int t = 0; t < kMessageTypeCount; ++t) {
-    by_type[std::string(to_string(static_cast<MessageType>(t)))] = m.messages_by_type[static_cast<std::size_t>(t)];
-  }
-  j["messages_by_type"] = by_type;
-  nlohmann::json tasks = nlohmann::json::array();
+// one run as a JSON object: the columns of its CSV row, then every task's and robot's record
+// (by file id)
+ojson run_json(const RunKey& key, const Scenario& s, const RunResult& r) {
+  ojson j;
+  j["scenario"] = key.scenario;
+  j["allocator"] = key.allocator;
+  j["run_seed"] = key.run_seed;
+  j["tasks"] = key.tasks;
+  j["robots"] = key.robots;
+  const std::vector<MetricColumn> columns = run_metric_columns();
+  const std::vector<std::optional<double>> values = run_metric_values(r);
+  for (std::size_t c = 0; c < columns.size(); ++c) j[columns[c].name] = value_json(values[c]);
+  ojson tasks = ojson::array();
   for (const TaskRecord& t : r.tasks) {
     tasks.push_back({{"id", s.task(t.id).label},
                      {"priority", t.priority},
@@ -103,11 +79,11 @@ nlohmann::json run_json(const std::string& scenario, const Scenario& s, Allocato
                      {"appear_cycle", opt_json(t.appear_cycle)},
                      {"start_cycle", opt_json(t.start_cycle)},
                      {"completion_cycle", opt_json(t.completion_cycle)},
-                     {"completed_by", t.completed_by ? nlohmann::json(s.robot(*t.completed_by).label) : nlohmann::json(nullptr)},
+                     {"completed_by", t.completed_by ? ojson(s.robot(*t.completed_by).label) : ojson(nullptr)},
                      {"distance", t.distance}});
   }
-  j["tasks"] = tasks;
-  nlohmann::json robots = nlohmann::json::array();
+  j["task_records"] = tasks;
+  ojson robots = ojson::array();
   for (const RobotRecord& rr : r.robots) {
     robots.push_back({{"id", s.robot(rr.id).label},
                       {"entered", rr.entered},
@@ -116,7 +92,7 @@ nlohmann::json run_json(const std::string& scenario, const Scenario& s, Allocato
                       {"tasks_completed", rr.tasks_completed},
                       {"failed", rr.failed}});
   }
-  j["robots"] = robots;
+  j["robot_records"] = robots;
   return j;
 }
 
@@ -152,14 +128,15 @@ RunBatchOutput run_batch(const RunBatchSpec& spec, const CapabilityData& data) {
   });
 
   RunBatchOutput out;
-  std::string csv = csv_header();
-  nlohmann::json json = nlohmann::json::array();
+  std::string csv = run_columns_header(run_metric_columns()) + "\n";
+  ojson json = ojson::array();
   if (spec.trace) out.trace = "scenario,allocator,cycle,event,robot,task,x,y\n";
   for (const Job& job : jobs) {
+    const RunKey key = run_key(spec.files[job.scenario], scenarios[job.scenario], job.allocator, spec.seed);
     if (spec.json) {
-      json.push_back(run_json(spec.files[job.scenario], scenarios[job.scenario], job.allocator, spec.seed, job.result));
+      json.push_back(run_json(key, scenarios[job.scenario], job.result));
     } else {
-      csv += csv_row(spec.files[job.scenario], job.allocator, spec.seed, job.result.metrics);
+      csv += format_run_fields(key, run_metric_values(job.result)) + "\n";
     }
     if (spec.trace) out.trace += job.trace.rows();
   }

@@ -1,7 +1,7 @@
 // `dta run` over many scenario files: every (scenario, allocator) pair is one run, the runs go
 // over sim/parallel.h's workers, and the results come back in job order (scenarios as given,
-// then allocators as given) whatever the thread count, as CSV rows or JSON objects
-// (docs/model.md#metrics), with the event log of every run if asked.
+// then allocators as given) whatever the thread count, as CSV rows or JSON objects in the
+// result schema of docs/model.md#result-schema, with the event log of every run if asked.
 //
 //   dta::RunBatchSpec spec{.files = {"a.txt"}, .allocators = {dta::AllocatorKind::Utility}};
 //   dta::RunBatchOutput out = dta::run_batch(spec, data);   // out.results: the CSV text
@@ -23,14 +23,14 @@ struct RunBatchSpec {
   Area area;                               // area of files without an `area` command
   std::vector<AllocatorKind> allocators;   // in output order
   SimOptions options;                      // the simulator's options for every run
-  std::uint64_t seed = 1;                  // every run's seed (RS streams, message loss)
+  std::uint64_t seed = 1;                  // every run's seed (RS streams, message loss): run_seed
   int threads = 1;                         // runs at once, >= 1
   bool json = false;                       // JSON array (with tasks and robots) instead of CSV
   bool trace = false;                      // also collect the event log of every run
 };
 
 struct RunBatchOutput {
-  std::string results;  // the CSV (header and one row per run) or the JSON text
+  std::string results;  // the CSV (header and one row per run) or the JSON text (an array of runs)
   std::string trace;    // scenario,allocator,cycle,event,robot,task,x,y rows (empty unless traced)
 };
 

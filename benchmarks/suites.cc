@@ -261,49 +261,6 @@ void SuiteRunOptions::validate() const {
   }
 }
 
-// ---- metrics ----
-
-std::vector<MetricColumn> run_metric_columns() {
-  std::vector<MetricColumn> c = {
-      {"reactivity", "reactivity (cycles)", 1, true},
-      {"pct_complete", "% complete", 1, false},
-      {"distance_per_task", "distance per completed task", 1, true},
-      {"fleet_distance_per_task", "fleet distance per task", 1, true},
-      {"utility_achieved", "utility achieved", 4, true},
-      {"messages", "communications", 1, false},
-      {"fairness", "fairness", 3, false},
-      {"tasks_total", "", 0, false},
-      {"tasks_completed", "", 0, false},
-      {"cycles_run", "", 0, false},
-      {"messages_dropped", "", 0, false},
-  };
-  for (int t = 0; t < kMessageTypeCount; ++t) {
-    c.push_back({"msg_" + std::string(to_string(static_cast<MessageType>(t))), "", 0, false});
-  }
-  c.push_back({"messages_out_of_range", "", 0, false});
-  return c;
-}
-
-std::vector<std::optional<double>> run_metric_values(const RunResult& result) {
-  const Metrics& m = result.metrics;
-  std::vector<std::optional<double>> v = {
-      m.reactivity,
-      m.pct_complete,
-      m.distance_per_task,
-      m.fleet_distance_per_task,
-      m.utility_achieved,
-      static_cast<double>(m.messages),
-      m.fairness,
-      static_cast<double>(m.tasks_total),
-      static_cast<double>(m.tasks_completed),
-      static_cast<double>(m.cycles_run),
-      static_cast<double>(m.messages_dropped),
-  };
-  for (int t = 0; t < kMessageTypeCount; ++t) v.push_back(static_cast<double>(m.messages_by_type[static_cast<std::size_t>(t)]));
-  v.push_back(static_cast<double>(m.messages_out_of_range));
-  return v;
-}
-
 SimOptions variant_options(const SimOptions& base, const SuiteVariant& variant) {
   SimOptions o = base;
   if (variant.weights) o.utility.weights = *variant.weights;
@@ -329,6 +286,7 @@ BenchPlan make_plan(const SuiteDef& suite, const SuiteRunOptions& options) {
   for (const SuiteVariant& v : suite.variants) {
     variant_options(options.sim, v).validate();
     meta.variants.push_back(v.name);
+    meta.allocators.emplace_back(allocator_info(v.allocator).label);
   }
   meta.notes = suite.notes;
   plan.file_area = area;
@@ -347,7 +305,8 @@ BenchPlan make_plan(const SuiteDef& suite, const SuiteRunOptions& options) {
         for (int r : suite.robot_counts) {
           for (int i = 0; i < per_set; ++i) {
             const ScenarioKey key{g, t, r, i};
-            plan.scenarios.push_back({f, t, r, i, scenario_seed(key, options.seed), ""});
+            plan.scenarios.push_back(
+                {f, t, r, i, scenario_seed(key, options.seed), "", scenario_file_name(key, options.seed)});
           }
         }
       }
@@ -380,8 +339,8 @@ BenchPlan make_plan(const SuiteDef& suite, const SuiteRunOptions& options) {
         plan.generators.push_back(GeneratorFamily{});
         by_family.emplace_back();
       }
-      by_family[it->second].push_back(
-          {it->second, e.tasks, e.robots, e.index, e.seed, options.scenarios_dir + "/" + e.file});
+      const std::string file = options.scenarios_dir + "/" + e.file;
+      by_family[it->second].push_back({it->second, e.tasks, e.robots, e.index, e.seed, file, file});
     }
     // families with no file in the folder are left out
     BenchPlan kept;

@@ -24,6 +24,7 @@
 #include "model/utility.h"
 #include "sim/allocator.h"
 #include "benchmarks/harness.h"
+#include "benchmarks/result_schema.h"  // run_metric_columns, run_metric_values
 #include "sim/run.h"
 
 namespace dta {
@@ -81,10 +82,6 @@ struct SuiteRunOptions {
 // PlotMethodNames.N, for the charts.
 std::vector<std::string> read_bench_config(const std::string& config, bool normalize_weights, const SuiteDef& suite,
                                            SuiteRunOptions& opts, std::ostream& err);
-
-// the metric columns of a run (docs/model.md#metrics) and their values from a simulator result
-std::vector<MetricColumn> run_metric_columns();
-std::vector<std::optional<double>> run_metric_values(const RunResult& result);
 
 // The simulator options of one variant: the base with the variant's changes applied.
 SimOptions variant_options(const SimOptions& base, const SuiteVariant& variant);

@@ -132,6 +132,7 @@ TEST(Suites, ARunWithoutTasksIsUndefinedInTheAggregates) {
   meta.suite = "unit";
   meta.families = {{"f", "F"}};
   meta.variants = {"uf"};
+  meta.allocators = {"UF"};
   meta.metrics = run_metric_columns();
   meta.scenarios = scenarios.size();
   auto col = [&](const std::string& name) {
@@ -145,7 +146,14 @@ TEST(Suites, ARunWithoutTasksIsUndefinedInTheAggregates) {
   std::vector<RunRow> rows;
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
     const RunResult r = run(scenarios[i], data(), AllocatorKind::Utility, SimOptions{}, 1);
-    rows.push_back({i, 0, r.metrics.tasks_total, 1, 0, 1, 0, run_metric_values(r)});
+    rows.push_back({.job = i,
+                    .family = 0,
+                    .index = 0,
+                    .scenario_seed = 1,
+                    .variant = 0,
+                    .run = {.scenario = "s" + std::to_string(i), .allocator = "UF", .run_seed = 1,
+                            .tasks = r.metrics.tasks_total, .robots = 1},
+                    .values = run_metric_values(r)});
   }
   EXPECT_FALSE(rows[0].values[pct]);
   EXPECT_FALSE(rows[0].values[fair]);

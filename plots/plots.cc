@@ -183,7 +183,7 @@ std::vector<Chart> make_charts(const BenchMeta& meta, const std::vector<RunRow>&
   std::set<std::string> stems;
   // robot counts present, in increasing order (the MR series)
   std::set<int> robot_counts;
-  for (const RunRow& r : rows) robot_counts.insert(r.robots);
+  for (const RunRow& r : rows) robot_counts.insert(r.run.robots);
 
   for (const ChartKind& kind : kinds) {
     const MetricInfo& mi = info(kind.metric);
@@ -216,15 +216,15 @@ std::vector<Chart> make_charts(const BenchMeta& meta, const std::vector<RunRow>&
         for (const RunRow& r : rows) {
           if (r.family != f) continue;
           if (kind.series == ChartSeries::robot_count && r.variant != v) continue;
-          if (r.robots <= 0) continue;
+          if (r.run.robots <= 0) continue;
           std::size_t s = r.variant;
           if (kind.series == ChartSeries::robot_count) {
-            s = static_cast<std::size_t>(std::distance(robot_counts.begin(), robot_counts.find(r.robots)));
+            s = static_cast<std::size_t>(std::distance(robot_counts.begin(), robot_counts.find(r.run.robots)));
           }
           if (s >= nseries) continue;
           const double x = kind.axis == ChartAxis::num_tasks
-                               ? static_cast<double>(r.tasks)
-                               : static_cast<double>(r.tasks) / static_cast<double>(r.robots);
+                               ? static_cast<double>(r.run.tasks)
+                               : static_cast<double>(r.run.tasks) / static_cast<double>(r.run.robots);
           auto& cell = cells[s][x];
           if (const auto val = chart_value(meta, r, kind.metric)) {
             cell.first.push_back(*val);

@@ -42,6 +42,7 @@ SmallStudy small_study() {
   s.meta.title = "a small study";
   s.meta.families = {{"homogeneous", "Homogeneous"}, {"multi", "Multi"}};
   s.meta.variants = {"UF", "RS"};
+  s.meta.allocators = {"UF", "RS"};
   s.meta.metrics = run_metric_columns();
   const std::size_t nm = s.meta.metrics.size();
   std::size_t scenario = 0;
@@ -53,14 +54,13 @@ SmallStudy small_study() {
             RunRow row;
             row.job = scenario * 2 + v;
             row.family = f;
-            row.tasks = t;
-            row.robots = r;
+            row.run = {.scenario = "s" + std::to_string(scenario), .allocator = s.meta.allocators[v],
+                       .run_seed = 7, .tasks = t, .robots = r};
             row.index = i;
             row.scenario_seed = 1000 + scenario;
             row.variant = v;
             row.values.assign(nm, std::nullopt);
             const double completed = std::min<double>(t, 1 + i + static_cast<double>(v) + r);
-            row.values[col(s.meta, "tasks_total")] = t;
             row.values[col(s.meta, "tasks_completed")] = completed;
             row.values[col(s.meta, "pct_complete")] = 100.0 * completed / t;
             row.values[col(s.meta, "messages")] = 10.0 * t + 3.0 * i + 7.0 * static_cast<double>(v) + static_cast<double>(f);
@@ -158,7 +158,7 @@ TEST(PlotCharts, PointsAreTheSummariesOfTheRuns) {
     // RS at 5 tasks: the 6 runs (2 robot counts x 3 scenarios) of family multi
     std::vector<double> v;
     for (const RunRow& r : s.rows) {
-      if (r.family == 1 && r.variant == 1 && r.tasks == 5) v.push_back(*r.values[c_msg]);
+      if (r.family == 1 && r.variant == 1 && r.run.tasks == 5) v.push_back(*r.values[c_msg]);
     }
     const Summary sum = summarize(v);
     const ChartPoint& p = c.series[1].points[1];
@@ -217,7 +217,7 @@ TEST(PlotResults, EveryChartIsDrawnFromTheAggregatedNumbers) {
   for (std::size_t v = 0; v < 2; ++v) {
     std::map<double, std::vector<double>> cells;
     for (const RunRow& row : rows) {
-      if (row.family == 0 && row.variant == v) cells[double(row.tasks) / row.robots].push_back(*row.values[c_pct]);
+      if (row.family == 0 && row.variant == v) cells[double(row.run.tasks) / row.run.robots].push_back(*row.values[c_pct]);
     }
     ASSERT_EQ(cells.size(), blocks[v].size());
     std::size_t k = 0;

@@ -19,6 +19,7 @@
 #include <utility>
 #include <vector>
 
+#include "sim/allocator_registry.h"
 #include "tests/e2e/run_dta.h"
 
 namespace dta {
@@ -107,7 +108,7 @@ nlohmann::json run_json(const Args& args) {
 // the run of one allocator in a JSON array of runs
 const nlohmann::json& of(const nlohmann::json& runs, const std::string& allocator) {
   for (const nlohmann::json& r : runs) {
-    if (r["allocator"] == allocator) return r;
+    if (r["allocator"] == std::string(allocator_info(parse_allocator(allocator)).label)) return r;
   }
   static const nlohmann::json none = nlohmann::json::object();
   ADD_FAILURE() << "no run of " << allocator;
@@ -115,7 +116,7 @@ const nlohmann::json& of(const nlohmann::json& runs, const std::string& allocato
 }
 
 int msgs(const nlohmann::json& run, const std::string& type) {
-  return run["messages_by_type"][type].get<int>();
+  return run["msg_" + type].get<int>();
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -175,8 +176,8 @@ TEST(AllocatorFlagsCli, CommRangeBelowEveryDistanceStopsRobotToRobotMessages) {
     EXPECT_EQ(2 * 2, msgs(of(r, a), "task_announce"));
     EXPECT_EQ(2 * 2 + 2, of(r, a)["messages"]);
     for (int t = 0; t < 2; ++t) {
-      EXPECT_EQ(10, of(r, a)["tasks"][t]["completion_cycle"]);
-      EXPECT_EQ(t, of(r, a)["tasks"][t]["completed_by"]);
+      EXPECT_EQ(10, of(r, a)["task_records"][t]["completion_cycle"]);
+      EXPECT_EQ(t, of(r, a)["task_records"][t]["completed_by"]);
     }
   }
 }
@@ -194,7 +195,7 @@ TEST(AllocatorFlagsCli, CentralRangeDropsOnlyTheFarReports) {
   EXPECT_EQ(0, msgs(r[0], "task_completed"));
   EXPECT_EQ(2, r[0]["messages"]);
   EXPECT_EQ(2, r[0]["messages_out_of_range"]);
-  EXPECT_EQ(u[0]["tasks"], r[0]["tasks"]);
+  EXPECT_EQ(u[0]["task_records"], r[0]["task_records"]);
 }
 
 // one_side, cbba. L = 5: in cycle 0 R0 builds [T0, T1] (bids R l^10, R l^20) and sends (1); R1
@@ -214,11 +215,11 @@ TEST(AllocatorFlagsCli, CbbaBundleSizeOneLetsTheFarRobotChaseUntilOutbid) {
   EXPECT_EQ(2, msgs(five[0], "cbba_bids"));
   EXPECT_EQ(5, msgs(one[0], "cbba_bids"));
   EXPECT_EQ(2 * 2 + 5 + 2 * (1 + 1), one[0]["messages"]);
-  EXPECT_DOUBLE_EQ(0.0, five[0]["robots"][1]["distance_moved"].get<double>());
-  EXPECT_DOUBLE_EQ(10.0, one[0]["robots"][1]["distance_moved"].get<double>());
+  EXPECT_DOUBLE_EQ(0.0, five[0]["robot_records"][1]["distance_moved"].get<double>());
+  EXPECT_DOUBLE_EQ(10.0, one[0]["robot_records"][1]["distance_moved"].get<double>());
   for (const nlohmann::json* r : {&five, &one}) {
-    EXPECT_EQ(0, (*r)[0]["tasks"][1]["completed_by"]);
-    EXPECT_EQ(10 + 10, (*r)[0]["tasks"][1]["completion_cycle"]);
+    EXPECT_EQ(0, (*r)[0]["task_records"][1]["completed_by"]);
+    EXPECT_EQ(10 + 10, (*r)[0]["task_records"][1]["completion_cycle"]);
   }
 }
 
@@ -230,14 +231,14 @@ TEST(AllocatorFlagsCli, CbbaDiscountOneTiesEqualRewards) {
   const nlohmann::json one =
       run_json({verification("proximity"), "--allocator", "cbba", "--cbba-discount", "1"});
   ASSERT_EQ(1u, one.size());
-  EXPECT_LT(d[0]["tasks"][1]["completion_cycle"].get<int>(),
-            d[0]["tasks"][0]["completion_cycle"].get<int>());
-  EXPECT_LT(one[0]["tasks"][0]["completion_cycle"].get<int>(),
-            one[0]["tasks"][1]["completion_cycle"].get<int>());
+  EXPECT_LT(d[0]["task_records"][1]["completion_cycle"].get<int>(),
+            d[0]["task_records"][0]["completion_cycle"].get<int>());
+  EXPECT_LT(one[0]["task_records"][0]["completion_cycle"].get<int>(),
+            one[0]["task_records"][1]["completion_cycle"].get<int>());
   EXPECT_NEAR(std::hypot(100.0, 100.0) + std::hypot(205.0, 205.0),
-              d[0]["robots"][0]["distance_moved"].get<double>(), 1e-9);
+              d[0]["robot_records"][0]["distance_moved"].get<double>(), 1e-9);
   EXPECT_NEAR(std::hypot(105.0, 105.0) + std::hypot(205.0, 205.0),
-              one[0]["robots"][0]["distance_moved"].get<double>(), 1e-9);
+              one[0]["robot_records"][0]["distance_moved"].get<double>(), 1e-9);
 }
 
 // closer_task_later, uf-intent. Margin 0 (default): at cycle 50 T1 (10 away) beats T0 (150
@@ -252,12 +253,12 @@ TEST(AllocatorFlagsCli, IntentMarginKeepsTheTarget) {
       run_json({closer_task_later(), "--allocator", "uf-intent", "--intent-margin", "0.5"});
   ASSERT_EQ(1u, kept.size());
   EXPECT_EQ(d, zero);
-  EXPECT_EQ(50 + 10, d[0]["tasks"][1]["completion_cycle"]);
-  EXPECT_EQ(60 + 140, d[0]["tasks"][0]["completion_cycle"]);
-  EXPECT_DOUBLE_EQ(200.0, d[0]["robots"][0]["distance_moved"].get<double>());
-  EXPECT_EQ(200, kept[0]["tasks"][0]["completion_cycle"]);
-  EXPECT_EQ(200 + 140, kept[0]["tasks"][1]["completion_cycle"]);
-  EXPECT_DOUBLE_EQ(200.0 + 140.0, kept[0]["robots"][0]["distance_moved"].get<double>());
+  EXPECT_EQ(50 + 10, d[0]["task_records"][1]["completion_cycle"]);
+  EXPECT_EQ(60 + 140, d[0]["task_records"][0]["completion_cycle"]);
+  EXPECT_DOUBLE_EQ(200.0, d[0]["robot_records"][0]["distance_moved"].get<double>());
+  EXPECT_EQ(200, kept[0]["task_records"][0]["completion_cycle"]);
+  EXPECT_EQ(200 + 140, kept[0]["task_records"][1]["completion_cycle"]);
+  EXPECT_DOUBLE_EQ(200.0 + 140.0, kept[0]["robot_records"][0]["distance_moved"].get<double>());
 }
 
 // priority (one robot at the centre, T0 priority 3 and T1 priority 1, both 141.42 away).
@@ -271,11 +272,11 @@ TEST(AllocatorFlagsCli, HungarianCostDistanceIgnoresPriority) {
       {verification("priority"), "--allocator", "hungarian", "--hungarian-cost", "distance"});
   ASSERT_EQ(1u, d.size());
   EXPECT_EQ(of(u, "hungarian"), named[0]);
-  EXPECT_EQ(of(u, "hungarian")["tasks"], of(u, "greedy")["tasks"]);
-  const nlohmann::json& ut = of(u, "hungarian")["tasks"];
+  EXPECT_EQ(of(u, "hungarian")["task_records"], of(u, "greedy")["task_records"]);
+  const nlohmann::json& ut = of(u, "hungarian")["task_records"];
   EXPECT_LT(ut[1]["completion_cycle"].get<int>(), ut[0]["completion_cycle"].get<int>());
-  EXPECT_EQ(ut[1]["completion_cycle"], d[0]["tasks"][0]["completion_cycle"]);
-  EXPECT_EQ(ut[0]["completion_cycle"], d[0]["tasks"][1]["completion_cycle"]);
+  EXPECT_EQ(ut[1]["completion_cycle"], d[0]["task_records"][0]["completion_cycle"]);
+  EXPECT_EQ(ut[0]["completion_cycle"], d[0]["task_records"][1]["completion_cycle"]);
 }
 
 // ---------------------------------------------------------------------------------------------

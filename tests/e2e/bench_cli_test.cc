@@ -82,7 +82,9 @@ TEST(BenchCli, ComparisonReducedWritesEveryOutput) {
   ASSERT_EQ(0, r.exit_code) << r.err;
   const std::size_t runs = 4u * 7 * 4 * 2 * 4;
   EXPECT_EQ(runs + 1, lines(read_file(out + "/runs.csv")));
-  EXPECT_EQ(0u, read_file(out + "/runs.csv").find("job,family,tasks,robots,index,scenario_seed,variant,reactivity,"));
+  EXPECT_EQ(0u, read_file(out + "/runs.csv")
+                    .find("job,family,index,scenario_seed,variant,scenario,allocator,run_seed,tasks,robots,reactivity,"));
+  EXPECT_NE(read_file(out + "/runs.csv").find("\n0,homogeneous,0,"), std::string::npos);
   EXPECT_NE(read_file(out + "/aggregates.json").find("\"sets\""), std::string::npos);
   EXPECT_NE(read_file(out + "/bench.json").find("\"suite\": \"comparison\""), std::string::npos);
   const std::string md = read_file(out + "/tables.md");
@@ -139,8 +141,13 @@ TEST(BenchCli, ScenariosFromAFolderGiveTheRunsOfGeneration) {
   ASSERT_EQ(0, run_dta({"generate", "--family", "BOMB", "--count", "1", "--out", root + "/scen"}).exit_code);
   ASSERT_EQ(0, run_dta({"bench", "knapsack", "--scenarios", root + "/scen", "--out", root + "/files", "--quiet"}).exit_code);
   ASSERT_EQ(0, run_dta({"bench", "knapsack", "--scenarios-per-set", "1", "--out", root + "/gen", "--quiet"}).exit_code);
-  // the same scenarios (same seeds, same family) read back from text give the same rows
-  EXPECT_EQ(read_file(root + "/gen/runs.csv"), read_file(root + "/files/runs.csv"));
+  // the same scenarios (same seeds, same family) read back from text give the same rows; the
+  // scenario column names a generated scenario by the file `dta generate` writes for it
+  std::string files = read_file(root + "/files/runs.csv");
+  const std::string prefix = "," + root + "/scen/";
+  ASSERT_NE(files.find(prefix + "bomb_t1_r1_i000_s1.txt,UF,"), std::string::npos) << files.substr(0, 600);
+  for (std::size_t at; (at = files.find(prefix)) != std::string::npos;) files.replace(at, prefix.size(), ",");
+  EXPECT_EQ(read_file(root + "/gen/runs.csv"), files);
   // a manifest whose counts are not the file's is refused, naming the file
   std::string manifest = read_file(root + "/scen/manifest.csv");
   const std::string row = "bomb_t2_r1_i000_s1.txt,bomb,2,1,";

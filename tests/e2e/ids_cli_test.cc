@@ -174,20 +174,20 @@ TEST(IdsCli, RunOutputsAreTheSameModuloTheRenaming) {
   for (nlohmann::json& run : ja) {
     std::string name = run["scenario"].get<std::string>();
     run["scenario"] = name.replace(0, a.size(), b);
-    for (nlohmann::json& t : run["tasks"]) {
+    for (nlohmann::json& t : run["task_records"]) {
       t["id"] = kTasks(t["id"].get<long long>());
       if (!t["completed_by"].is_null()) t["completed_by"] = kRobots(t["completed_by"].get<long long>());
     }
-    for (nlohmann::json& r : run["robots"]) r["id"] = kRobots(r["id"].get<long long>());
+    for (nlohmann::json& r : run["robot_records"]) r["id"] = kRobots(r["id"].get<long long>());
   }
   EXPECT_EQ(ja, jb);
   // the sparse file's records: robots 0, 1, 40 renumbered, in id order
   const nlohmann::json& sparse_uf = jb[3 * 9];
   ASSERT_EQ(b + "/sparse.txt", sparse_uf["scenario"].get<std::string>());
-  EXPECT_EQ(5, sparse_uf["robots"][0]["id"].get<int>());
-  EXPECT_EQ(8, sparse_uf["robots"][1]["id"].get<int>());
-  EXPECT_EQ(125, sparse_uf["robots"][2]["id"].get<int>());
-  EXPECT_EQ(23, sparse_uf["tasks"][0]["id"].get<int>());  // T<3>
+  EXPECT_EQ(5, sparse_uf["robot_records"][0]["id"].get<int>());
+  EXPECT_EQ(8, sparse_uf["robot_records"][1]["id"].get<int>());
+  EXPECT_EQ(125, sparse_uf["robot_records"][2]["id"].get<int>());
+  EXPECT_EQ(23, sparse_uf["task_records"][0]["id"].get<int>());  // T<3>
 }
 
 TEST(IdsCli, UtilityOracleAndReplayNameTheFilesIds) {

@@ -1,7 +1,8 @@
 // End-to-end: `dta oracle`, `dta gap`, `dta hardness` and `dta run --oracle` on real files.
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
+#include <nlohmann/json.hpp>
+#include <regex>
 #include <sstream>
 #include <string>
 
@@ -61,7 +62,8 @@ TEST(OracleCli, RunKsWithEachOracle) {
     const CommandResult r = run_dta({"run", kOracleFiles + "chain.txt", "--allocator", "ks", "--oracle", o});
     ASSERT_EQ(0, r.exit_code) << o << ": " << r.err;
     // endurance 1500: every oracle plans both tasks and KS completes them
-    EXPECT_TRUE(has(r.out, ",ks,1,2,2,100,")) << o << ": " << r.out;
+    // (scenario,allocator,run_seed,tasks,robots,reactivity,pct_complete,...)
+    EXPECT_TRUE(std::regex_search(r.out, std::regex(",KS,1,2,1,[^,]*,100,"))) << o << ": " << r.out;
   }
 }
 

@@ -6,6 +6,8 @@
 #include <sstream>
 
 #include "model/capability_data.h"
+#include "benchmarks/result_schema.h"
+#include "model/format.h"
 #include "model/scenario.h"
 #include "sim/run.h"
 #include "tests/e2e/run_dta.h"
@@ -32,36 +34,51 @@ TEST(RunCli, CsvRowPerScenarioAndAllocatorMatchesTheLibrary) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto rows = lines(r.out);
   ASSERT_EQ(rows.size(), 1u + 2 * 4);
-  EXPECT_EQ(rows[0].rfind("scenario,allocator,seed,tasks_total,tasks_completed,pct_complete,reactivity,", 0), 0u);
-  // the uf row of basic: both tasks, reactivity of T0 (0) and T1 (started at 144, appeared at 2)
+  EXPECT_EQ(rows[0], run_columns_header(run_metric_columns()));
+  EXPECT_EQ(rows[0].rfind("scenario,allocator,run_seed,tasks,robots,reactivity,pct_complete,", 0), 0u);
+  // the UF row of basic: the library's values in the schema's spelling (docs/model.md#result-schema);
+  // both tasks, reactivity of T0 (0) and T1 (started at 144, appeared at 2)
   const Scenario s = read_scenario_file(verification("basic"));
   const RunResult lib = run(s, CapabilityData::load(DTA_DATA_DIR), AllocatorKind::Utility, SimOptions{}, 1);
-  char expect[64];
-  std::snprintf(expect, sizeof expect, ",uf,1,2,2,100,%.12g,", *lib.metrics.reactivity);
-  EXPECT_NE(rows[1].find(expect), std::string::npos) << rows[1];
-  EXPECT_NE(rows[3].find(",cnp,"), std::string::npos);
+  const RunKey key{.scenario = verification("basic"), .allocator = "UF", .run_seed = 1, .tasks = 2, .robots = 1};
+  EXPECT_EQ(rows[1], format_run_fields(key, run_metric_values(lib)));
+  EXPECT_NE(rows[1].find(",UF,1,2,1," + shortest_number(*lib.metrics.reactivity) + ",100,"), std::string::npos) << rows[1];
+  EXPECT_NE(rows[3].find(",CNP,"), std::string::npos);
 }
 
-TEST(RunCli, JsonCarriesRecordsAndMessagesByTypeAndWritesAtomically) {
+TEST(RunCli, JsonCarriesTheCsvColumnsAndRecordsAndWritesAtomically) {
   const std::string dir = temp_dir();
   const std::string out = dir + "/r.json", trace = dir + "/t.csv";
   const auto r = run_dta({"run", verification("duplicate_work"), "--allocator", "uf,CNPMobileRobot", "--format", "json",
                           "--out", out, "--trace", trace});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(r.out.empty());
-  const nlohmann::json j = nlohmann::json::parse(read_file(out));
+  const nlohmann::ordered_json j = nlohmann::ordered_json::parse(read_file(out));
   ASSERT_EQ(j.size(), 2u);
-  EXPECT_EQ(j[0]["allocator"], "uf");
-  EXPECT_EQ(j[1]["allocator"], "cnp");
+  EXPECT_EQ(j[0]["allocator"], "UF");
+  EXPECT_EQ(j[1]["allocator"], "CNP");
+  // the keys: the CSV's columns in its order, then the records
+  std::vector<std::string> keys;
+  for (const auto& [k, v] : j[0].items()) keys.push_back(k);
+  std::string joined;
+  for (std::size_t i = 0; i + 2 < keys.size(); ++i) joined += (i ? "," : "") + keys[i];
+  EXPECT_EQ(joined, run_columns_header(run_metric_columns()));
+  ASSERT_EQ(keys.size(), 2 + std::count(joined.begin(), joined.end(), ',') + 1);
+  EXPECT_EQ(keys[keys.size() - 2], "task_records");
+  EXPECT_EQ(keys.back(), "robot_records");
+  EXPECT_EQ(j[0]["run_seed"], 1);
+  EXPECT_EQ(j[0]["tasks"], 2);
+  EXPECT_EQ(j[0]["robots"], 2);
   // duplicate work: MR1 completes both
-  EXPECT_EQ(j[0]["tasks"][0]["completed_by"], 0);
-  EXPECT_EQ(j[0]["tasks"][1]["completed_by"], 0);
-  EXPECT_EQ(j[0]["robots"][1]["tasks_completed"], 0);
+  EXPECT_EQ(j[0]["task_records"][0]["completed_by"], 0);
+  EXPECT_EQ(j[0]["task_records"][1]["completed_by"], 0);
+  EXPECT_EQ(j[0]["robot_records"][1]["tasks_completed"], 0);
   // announcements: 2 tasks x 2 robots; completions: 2 x (broadcaster + the other robot)
-  EXPECT_EQ(j[0]["messages_by_type"]["task_announce"], 4);
-  EXPECT_EQ(j[0]["messages_by_type"]["task_completed"], 4);
+  EXPECT_EQ(j[0]["msg_task_announce"], 4);
+  EXPECT_EQ(j[0]["msg_task_completed"], 4);
   EXPECT_EQ(j[0]["messages"], 8);
-  EXPECT_TRUE(j[1]["messages_by_type"].contains("call_for_proposals"));
+  EXPECT_TRUE(j[0]["messages"].is_number_integer());
+  EXPECT_GT(j[1]["msg_call_for_proposals"], 0);
   const auto t = lines(read_file(trace));
   EXPECT_EQ(t[0], "scenario,allocator,cycle,event,robot,task,x,y");
   EXPECT_NE(read_file(trace).find(",uf,1,enters,0,,400,300"), std::string::npos);
@@ -101,11 +118,11 @@ TEST(RunCli, FlagsAndConfigFile) {
   const auto rows = lines(r.out);
   ASSERT_EQ(rows.size(), 2u);
   // 50 cycles are not enough to reach a task 141 away
-  EXPECT_NE(rows[1].find(",rs,1,2,0,0,,,,,"), std::string::npos) << rows[1];
+  EXPECT_NE(rows[1].find(",RS,1,2,1,,0,,,,"), std::string::npos) << rows[1];
   // flags override the file
   const auto f = run_dta({"run", "--config", cfg, "--allocator", "uf", "--max-cycles", "10000"});
   ASSERT_EQ(f.exit_code, 0) << f.err;
-  EXPECT_NE(lines(f.out)[1].find(",uf,1,2,2,100,"), std::string::npos);
+  EXPECT_NE(lines(f.out)[1].find(",UF,1,2,1,"), std::string::npos);
 }
 
 std::vector<std::string> fields(const std::string& row) {
@@ -136,7 +153,7 @@ TEST(RunCli, NoTasksLeavesCompletionAndFairnessUndefined) {
     EXPECT_NE(it, header.end()) << name;
     return static_cast<std::size_t>(it - header.begin());
   };
-  const std::size_t total = col("tasks_total"), pct = col("pct_complete"), fair = col("fairness"),
+  const std::size_t total = col("tasks"), pct = col("pct_complete"), fair = col("fairness"),
                     react = col("reactivity");
   for (std::size_t i = 1; i <= 4; ++i) {
     const auto f = fields(rows[i]);
@@ -158,7 +175,7 @@ TEST(RunCli, NoTasksLeavesCompletionAndFairnessUndefined) {
   ASSERT_EQ(j.exit_code, 0) << j.err;
   const nlohmann::json runs = nlohmann::json::parse(read_file(out));
   ASSERT_EQ(runs.size(), 2u);
-  EXPECT_EQ(runs[0]["tasks_total"], 0);
+  EXPECT_EQ(runs[0]["tasks"], 0);
   EXPECT_TRUE(runs[0].at("pct_complete").is_null()) << runs[0]["pct_complete"];
   EXPECT_TRUE(runs[0].at("fairness").is_null()) << runs[0]["fairness"];
   EXPECT_TRUE(runs[0].at("reactivity").is_null());

@@ -202,7 +202,8 @@ plant_handled() {
 }
 
 # a faulty repair: the last whole row replaced by a torn copy (one digit short in a value:
-# bench, its first metric of two or more digits; tune, its objective) that is kept as if it were
+# bench, its first metric of two or more digits, after the ten key columns of
+# docs/model.md#result-schema; tune, its objective) that is kept as if it were
 # whole, with a checksum that fits, so the program trusts it
 plant_accept_torn() {
   local log="$1" name="$2"
@@ -214,7 +215,7 @@ plant_accept_torn() {
   row=$(sed -n "${n}p" "$log" | awk -F, -v OFS=, -v tune="$([ "$name" = tune ] && echo 1 || echo 0)" '{
     NF -= 1
     if (tune) { i = NF - 2; $i = substr($i, 1, length($i) - 1) }
-    else for (i = 8; i <= NF; i++) if ($i ~ /[0-9][0-9]$/) { $i = substr($i, 1, length($i) - 1); break }
+    else for (i = 11; i <= NF; i++) if ($i ~ /[0-9][0-9]$/) { $i = substr($i, 1, length($i) - 1); break }
     print }')
   { head -n $((n - 1)) "$log"; printf '%s,%s\n' "$row" "$(fnv "$row")"; tail -n +$((n + 1)) "$log"; } > "$log.planted"
   mv "$log.planted" "$log"
