@@ -1,7 +1,7 @@
-// `dta plot INPUT`: charts drawn by gnuplot of a `dta bench` output folder (the study's chart
-// set), of `dta gap` / `dta hardness online` (gap per allocator and family, and against tasks
-// per robot), of `dta hardness growth` (time and nodes against n) or of `dta tune` (the tuning
-// trace).
+// `dta plot INPUT`: charts drawn by gnuplot of a `dta bench` output folder or a `dta run` CSV
+// (the study's chart set), of `dta gap` / `dta hardness online` (gap per allocator and family,
+// and against tasks per robot), of `dta hardness growth` (time and nodes against n) or of
+// `dta tune` (the tuning trace).
 #include <iostream>
 #include <memory>
 
@@ -13,9 +13,9 @@ namespace dta::app {
 void add_plot_commands(CLI::App& root, const GlobalOptions& /*global*/) {
   auto args = std::make_shared<PlotCommand>();
   CLI::App* plot = root.add_subcommand(
-      "plot", "draw charts with gnuplot: of `dta bench` results, `dta gap`, `dta hardness growth` or `dta tune` output");
+      "plot", "draw charts with gnuplot: of `dta bench` or `dta run` results, `dta gap`, `dta hardness growth` or `dta tune` output");
   plot->add_option("input", args->inputs,
-                   "an output folder (or its file) of dta bench (bench.json), gap (gap.csv), hardness online (online.csv), "
+                   "an output folder (or its file) of dta bench (bench.json), a CSV of dta run, gap (gap.csv), hardness online (online.csv), "
                    "hardness growth (growth.csv) or tune (result.json); gap: several, their rows together")
       ->required();
   std::string kinds = "auto";

@@ -139,7 +139,8 @@ constexpr const char* kCommon =
 
 const std::vector<NamedValue<PlotInput>>& plot_inputs() {
   static const std::vector<NamedValue<PlotInput>> v = {
-      {PlotInput::bench, {"bench"}, "a `dta bench` output folder (bench.json, runs.csv): the study's chart set"},
+      {PlotInput::bench, {"bench"},
+       "a `dta bench` output folder (bench.json, runs.csv) or a `dta run` CSV: the study's chart set"},
       {PlotInput::gap, {"gap"},
        "gap.csv of `dta gap` or online.csv of `dta hardness online`: gap per allocator and family, and against tasks "
        "per robot"},
@@ -168,12 +169,13 @@ PlotInput detect_plot_input(const std::string& path) {
   if (p.filename() == "runs.csv") return PlotInput::bench;
   if (p.filename() == "result.json") return PlotInput::tune;
   const std::string head = first_line(path);
+  if (is_run_csv_header(head)) return PlotInput::bench;
   if (starts_with(head, kGapHeader)) return PlotInput::gap;
   if (is_growth_header(head)) return PlotInput::growth;
   if (starts_with(head, kTuneHeader)) return PlotInput::tune;
   throw Error(path + ": the header '" + head.substr(0, 60) +
-              "' is none of gap.csv (scenario,family,...), growth.csv (class,capacities,...), evaluations.csv "
-              "(eval,phase,label,...); give --kind or a results folder");
+              "' is none of dta run's CSV (scenario,allocator,...), gap.csv (scenario,family,...), growth.csv "
+              "(class,capacities,...), evaluations.csv (eval,phase,label,...); give --kind or a results folder");
 }
 
 // ---- gap ----

@@ -461,6 +461,8 @@ TEST(PlotInputs, RecognisedByFolderAndHeaderOrNamed) {
   EXPECT_EQ(PlotInput::bench, detect_plot_input(dir + "/bench"));
   write(dir + "/runs.csv", "x\n");
   EXPECT_EQ(PlotInput::bench, detect_plot_input(dir + "/runs.csv"));
+  write(dir + "/r.csv", run_columns_header(run_metric_columns()) + "\n");  // a CSV of `dta run`
+  EXPECT_EQ(PlotInput::bench, detect_plot_input(dir + "/r.csv"));
   fs::create_directories(dir + "/online");
   write(dir + "/online/online.csv", gap_csv(gap_study()));
   EXPECT_EQ(PlotInput::gap, detect_plot_input(dir + "/online"));

@@ -317,16 +317,73 @@ std::string gnuplot_script(const std::vector<Chart>& charts, const PlotOptions& 
 
 // ---- files and the program ----
 
+bool is_run_csv_header(std::string_view line) { return line.starts_with("scenario,allocator,"); }
+
+std::pair<BenchMeta, std::vector<RunRow>> read_run_csv(const std::string& text, const std::string& where) {
+  std::istringstream in(text);
+  std::string line;
+  if (!std::getline(in, line)) throw Error(where + ": empty file");
+  const std::vector<MetricColumn> columns = run_metric_columns();
+  if (line != run_columns_header(columns)) {
+    if (line.starts_with("scenario,allocator,seed,")) {
+      throw Error(where + ":1: written by an older dta run (columns before the result schema of "
+                  "docs/model.md#result-schema); run it again");
+    }
+    throw Error(where + ":1: the header is not the one of `dta run` (docs/model.md#result-schema)");
+  }
+  // one family; a series per allocator and a scenario number per scenario, by first appearance
+  std::vector<std::string> allocators, scenarios;
+  auto number_of = [](std::vector<std::string>& names, const std::string& name) {
+    auto it = std::find(names.begin(), names.end(), name);
+    if (it != names.end()) return static_cast<std::size_t>(it - names.begin());
+    names.push_back(name);
+    return names.size() - 1;
+  };
+  std::vector<std::pair<std::size_t, RunRow>> read;  // (scenario number, row)
+  std::size_t n = 1;
+  while (std::getline(in, line)) {
+    ++n;
+    if (line.empty()) continue;
+    const std::string at = where + ":" + std::to_string(n);
+    RunRow r;
+    parse_run_fields(split_csv_line(line, at), 0, columns, r.run, r.values, at);
+    r.variant = number_of(allocators, r.run.allocator);
+    read.emplace_back(number_of(scenarios, r.run.scenario), std::move(r));
+  }
+  BenchMeta meta;
+  meta.suite = "run";
+  const std::string name = std::filesystem::path(where).filename().string();
+  meta.title = "dta run: " + name;
+  meta.families = {{"run", "dta run (" + name + ")"}};
+  meta.variants = allocators;
+  meta.allocators = allocators;
+  meta.metrics = columns;
+  meta.scenarios = scenarios.size();
+  if (allocators.empty()) throw Error(where + ": no run");
+  meta.validate();
+  std::vector<RunRow> rows;
+  rows.reserve(read.size());
+  for (auto& [scenario, r] : read) {
+    r.job = scenario * allocators.size() + r.variant;
+    rows.push_back(std::move(r));
+  }
+  return {std::move(meta), std::move(rows)};
+}
+
 std::pair<BenchMeta, std::vector<RunRow>> read_results(const std::string& results) {
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::path dir(results);
   if (!fs::is_directory(dir, ec)) {
+    if (fs::is_regular_file(dir, ec)) {
+      std::string text = read_file_text(results);
+      if (is_run_csv_header(std::string_view(text).substr(0, text.find('\n')))) return read_run_csv(text, results);
+    }
     if (dir.filename() == "runs.csv") {
       dir = dir.parent_path();
       if (dir.empty()) dir = ".";
     } else {
-      throw Error(results + ": not a results folder of `dta bench` (nor its runs.csv)");
+      throw Error(results + ": not a results folder of `dta bench` (nor its runs.csv), nor a CSV of `dta run`");
     }
   }
   const std::string meta_path = (dir / "bench.json").string();

@@ -1,5 +1,6 @@
 // Charts of a benchmark study: from the harness's results (bench.json and runs.csv of
-// `dta bench`), the study's chart set drawn by gnuplot from generated scripts and data files.
+// `dta bench`, or the CSV of `dta run`: the same columns, docs/model.md#result-schema), the
+// study's chart set drawn by gnuplot from generated scripts and data files.
 //
 //   dta::PlotOptions o;  o.out_dir = "plots";  o.format = dta::PlotFormat::png;
 //   dta::PlotReport r = dta::plot_results("bench-comparison", o);  // r.images: the chart files
@@ -116,12 +117,20 @@ struct PlotReport {
   std::size_t skipped = 0;              // charts left out because no run defined their metric
 };
 
-// Reads RESULTS (a `dta bench` output folder, or its runs.csv), writes the data files and
-// the script into options.out_dir and runs gnuplot there. Throws dta::Error on unreadable
-// results, a missing gnuplot (naming the package) or a gnuplot failure (with its message).
+// Reads RESULTS (a `dta bench` output folder, its runs.csv, or a CSV of `dta run`), writes the
+// data files and the script into options.out_dir and runs gnuplot there. Throws dta::Error on
+// unreadable results, a missing gnuplot (naming the package) or a gnuplot failure (with its
+// message).
 PlotReport plot_results(const std::string& results, const PlotOptions& options);
-// Reads the description and rows of a results folder (bench.json and runs.csv).
+// Reads the description and rows of a results folder (bench.json and runs.csv), or of a CSV
+// of `dta run` (read_run_csv).
 std::pair<BenchMeta, std::vector<RunRow>> read_results(const std::string& results);
+// whether `line` begins the header of a `dta run` CSV (docs/model.md#result-schema)
+bool is_run_csv_header(std::string_view line);
+// A `dta run` CSV (`where` names it in errors) as results of one family "run" with one variant
+// per allocator (in order of first appearance), the tasks and robots of each row's scenario;
+// throws dta::Error on another header (an older dta run's, too) or a bad row.
+std::pair<BenchMeta, std::vector<RunRow>> read_run_csv(const std::string& text, const std::string& where);
 // The full path of `program` (a name searched in PATH, or a path), or empty when not found.
 std::string find_program(const std::string& program);
 

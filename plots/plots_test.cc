@@ -175,6 +175,65 @@ TEST(PlotCharts, PointsAreTheSummariesOfTheRuns) {
                    *chart_value(s.meta, r0, ChartMetric::total_distance));
 }
 
+// a `dta run` CSV of the homogeneous family's runs: one family, a series per allocator, and
+// the charts of those runs equal the bench's charts of that family
+TEST(PlotResults, ReadsTheCsvOfDtaRun) {
+  const SmallStudy s = small_study();
+  std::string csv = run_columns_header(run_metric_columns()) + "\n";
+  std::vector<RunRow> homogeneous;
+  for (const RunRow& r : s.rows) {
+    if (r.family != 0) continue;
+    csv += format_run_fields(r.run, r.values) + "\n";
+    homogeneous.push_back(r);
+  }
+  const auto [meta, rows] = read_run_csv(csv, "dir/r.csv");
+  ASSERT_EQ(1u, meta.families.size());
+  EXPECT_EQ("run", meta.families[0].name);
+  EXPECT_EQ((std::vector<std::string>{"UF", "RS"}), meta.variants);
+  EXPECT_EQ(run_metric_columns().size(), meta.metrics.size());
+  ASSERT_EQ(homogeneous.size(), rows.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    EXPECT_EQ(homogeneous[i].run, rows[i].run);
+    EXPECT_EQ(homogeneous[i].values, rows[i].values);
+    EXPECT_EQ(homogeneous[i].variant, rows[i].variant);
+    EXPECT_EQ(0u, rows[i].family);
+  }
+  const std::vector<Chart> from_run = make_charts(meta, rows, all_chart_kinds());
+  const std::vector<Chart> from_bench = make_charts(s.meta, s.rows, all_chart_kinds());
+  std::size_t compared = 0;
+  for (const Chart& b : from_bench) {
+    if (b.family != "homogeneous") continue;
+    for (const Chart& r : from_run) {
+      if (r.kind == b.kind && r.variant == b.variant) {
+        ASSERT_EQ(b.series.size(), r.series.size()) << b.stem;
+        for (std::size_t k = 0; k < b.series.size(); ++k) {
+          EXPECT_EQ(b.series[k].title, r.series[k].title);
+          ASSERT_EQ(b.series[k].points.size(), r.series[k].points.size()) << b.stem;
+          for (std::size_t p = 0; p < b.series[k].points.size(); ++p) {
+            EXPECT_EQ(b.series[k].points[p].mean, r.series[k].points[p].mean) << b.stem;
+            EXPECT_EQ(b.series[k].points[p].count, r.series[k].points[p].count) << b.stem;
+          }
+        }
+        ++compared;
+      }
+    }
+  }
+  EXPECT_EQ(10u + 10u * 2, compared);  // 10 kinds with a series per allocator, 10 MR kinds x 2 allocators
+
+  EXPECT_TRUE(is_run_csv_header(run_columns_header(run_metric_columns())));
+  EXPECT_FALSE(is_run_csv_header(csv_header(s.meta)));
+  // the columns of an older dta run, and another header: errors that say so
+  try {
+    read_run_csv("scenario,allocator,seed,tasks_total,tasks_completed\n", "old.csv");
+    ADD_FAILURE() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("older dta run"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(read_run_csv("scenario,allocator,run_seed\n", "x.csv"), Error);
+  EXPECT_THROW(read_run_csv(run_columns_header(run_metric_columns()) + "\n", "none.csv"), Error);  // no run
+  EXPECT_THROW(read_run_csv(run_columns_header(run_metric_columns()) + "\na.txt,UF,1,2,1,0.5\n", "short.csv"), Error);
+}
+
 TEST(PlotResults, MissingGnuplotIsAClearError) {
   const SmallStudy s = small_study();
   const std::string dir = write_study(s);

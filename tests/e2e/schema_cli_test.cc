@@ -1,8 +1,10 @@
 // The result schema of docs/model.md#result-schema end to end: `dta bench` and `dta run` on the
 // same scenarios give the same rows (a runs.csv row is the bench's keys and then the `dta run`
-// row of its scenario, allocator and run seed).
+// row of its scenario, allocator and run seed), and `dta plot` draws a `dta run` CSV.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -16,10 +18,12 @@
 namespace dta {
 namespace {
 
+namespace fs = std::filesystem;
 using testing::CommandResult;
 using testing::read_file;
 using testing::run_dta;
 using testing::temp_dir;
+using testing::write_file;
 
 std::vector<std::string> lines(const std::string& text) {
   std::vector<std::string> out;
@@ -156,6 +160,33 @@ TEST(ResultSchemaCli, RunJsonHoldsTheCsvValues) {
       }
     }
   }
+}
+
+TEST(ResultSchemaCli, PlotDrawsTheCsvOfDtaRun) {
+  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot is not installed";
+  const std::string dir = temp_dir();
+  std::vector<std::string> args = {"run"};
+  for (const auto& e : fs::directory_iterator(grid())) {
+    if (e.path().extension() == ".txt") args.push_back(e.path().string());
+  }
+  for (const std::string a : {"--allocator", "uf,cnp", "--out"}) args.push_back(a);
+  args.push_back(dir + "/r.csv");
+  const CommandResult r = run_dta(args);
+  ASSERT_EQ(0, r.exit_code) << r;
+  const CommandResult p = run_dta({"plot", dir + "/r.csv", "--out", dir + "/p"});
+  ASSERT_EQ(0, p.exit_code) << p;
+  // 10 charts with a series per allocator, 10 by robot count for each of the 2 allocators
+  EXPECT_NE(p.out.find("plot: 30 bench charts in " + dir + "/p"), std::string::npos) << p;
+  EXPECT_TRUE(fs::exists(dir + "/p/run_pct_complete_vs_tasks.png"));
+  EXPECT_TRUE(fs::exists(dir + "/p/run_pct_complete_vs_tasks_mr_CNP.png"));
+  const std::string dat = read_file(dir + "/p/run_pct_complete_vs_tasks.dat");
+  EXPECT_NE(dat.find("# series 0: UF"), std::string::npos) << dat;
+  EXPECT_NE(dat.find("# series 1: CNP"), std::string::npos) << dat;
+  // the columns of an older dta run: a clear error
+  write_file(dir + "/old.csv", "scenario,allocator,seed,tasks_total,tasks_completed\na.txt,uf,1,2,2\n");
+  const CommandResult old = run_dta({"plot", dir + "/old.csv", "--out", dir + "/q"});
+  EXPECT_EQ(1, old.exit_code) << old;
+  EXPECT_NE(old.err.find("older dta run"), std::string::npos) << old;
 }
 
 }  // namespace
