@@ -9,7 +9,6 @@
 #include <cerrno>
 #include <chrono>
 #include <condition_variable>
-#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <mutex>
@@ -18,6 +17,7 @@
 #include "model/error.h"
 #include "model/file_io.h"
 #include "model/hash.h"
+#include "model/progress.h"
 #include "model/random.h"
 #include "model/results_log.h"
 #include "model/seed_streams.h"
@@ -33,15 +33,6 @@ const char* const kLogMagic = "#dta-bench-log 1 ";
 
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-void print_progress(std::size_t done, std::size_t total, std::size_t ran, double secs, bool final_line) {
-  const double rate = secs > 0.0 ? static_cast<double>(ran) / secs : 0.0;
-  const double left = rate > 0.0 ? static_cast<double>(total - done) / rate : 0.0;
-  std::fprintf(stderr, "\rbench: %zu/%zu runs (%.1f%%), %.0f runs/s, %.0f s left   %s", done, total,
-               total ? 100.0 * static_cast<double>(done) / static_cast<double>(total) : 100.0, rate, left,
-               final_line ? "\n" : "");
-  std::fflush(stderr);
 }
 
 }  // namespace
@@ -177,14 +168,15 @@ HarnessReport run_bench(const BenchPlan& plan, const CapabilityData& data, const
   std::atomic<bool> stop{false};
   std::mutex mu;
   std::condition_variable cv;
-  const bool show = options.progress && ::isatty(STDERR_FILENO);
+  ProgressMeter progress("bench", "runs", report.jobs, options.progress);
+  progress.skip(report.resumed);
   const auto t_run = Clock::now();
   std::thread monitor([&] {
     auto last_sync = Clock::now();
     std::unique_lock lock(mu);
     while (!stop.load()) {
       cv.wait_for(lock, std::chrono::milliseconds(250));
-      if (show) print_progress(report.resumed + ran.load(), report.jobs, ran.load(), seconds_since(t_run), false);
+      progress.tick();
       if (seconds_since(last_sync) >= options.sync_seconds) {
         log.sync();
         last_sync = Clock::now();
@@ -218,17 +210,17 @@ HarnessReport run_bench(const BenchPlan& plan, const CapabilityData& data, const
         log.append(format_row(meta, row));
         slots[row.job] = std::move(row);
         ran.fetch_add(1, std::memory_order_relaxed);
+        progress.advance();
       }
     });
   } catch (...) {
     finish_monitor();
-    if (show) std::fputc('\n', stderr);
-    throw;
+    throw;  // the meter ends its line as it goes
   }
   finish_monitor();
   report.run_seconds = seconds_since(t_run);
   report.ran = ran.load();
-  if (show) print_progress(report.resumed + report.ran, report.jobs, report.ran, report.run_seconds, true);
+  progress.finish();
   log.close();
 
   // the outputs, from the shard's rows in job order

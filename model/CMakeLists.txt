@@ -12,6 +12,7 @@ add_library(dta_model
   generator.cc
   scenario_summary.cc
   lists.cc
+  progress.cc
 )
 target_include_directories(dta_model PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(dta_model PRIVATE DTA_DEFAULT_DATA_DIR="${DTA_DATA_DIR}")
@@ -19,7 +20,7 @@ target_link_libraries(dta_model PRIVATE dta_build_flags)
 
 if(DTA_BUILD_TESTS)
   dta_add_test(model_test
-    SOURCES capability_test.cc capability_data_test.cc scenario_io_test.cc utility_test.cc config_test.cc config_write_test.cc random_test.cc generator_test.cc file_io_test.cc results_log_test.cc scenario_summary_test.cc lists_test.cc
+    SOURCES capability_test.cc capability_data_test.cc scenario_io_test.cc utility_test.cc config_test.cc config_write_test.cc random_test.cc generator_test.cc file_io_test.cc results_log_test.cc scenario_summary_test.cc lists_test.cc progress_test.cc
     LIBS dta_model)
 endif()
 

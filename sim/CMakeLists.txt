@@ -37,6 +37,7 @@ if(DTA_BUILD_TESTS)
       stats_test.cc
       allocator_registry_test.cc
       relabel_test.cc
+      progress_parallel_test.cc
     LIBS dta_sim
     LABELS threaded)  # properties_test: the golden hash on 1 and 2 threads
   # the bound chain against the simulator on thousands of generated scenarios (tests/oracle/),
