@@ -8,6 +8,7 @@
 #include "model/error.h"
 #include "model/file_io.h"
 #include "model/lists.h"
+#include "model/progress.h"
 #include "model/random.h"
 #include "model/seed_streams.h"
 #include "oracle/oracles.h"
@@ -128,7 +129,8 @@ std::string format_oracle_plan(OracleKind kind, const OracleResult& r, const Sce
 
 GapStudySpec gap_spec_of(const GapFlags& a, std::ostream& err) {
   GapStudySpec spec;
-  const SimSetup setting = oracle_setting_of(a.model, err);
+  std::ostream none(nullptr);
+  const SimSetup setting = oracle_setting_of(a.model, a.quiet ? none : err);
   spec.sim = setting.options;
   spec.area = setting.area;
   spec.bounds.oracle = oracle_options_of(a.model, spec.sim);
@@ -138,6 +140,7 @@ GapStudySpec gap_spec_of(const GapFlags& a, std::ostream& err) {
   spec.allocators = split_names(a.allocators);
   spec.files = a.scenarios;
   spec.threads = a.threads;
+  spec.progress = !a.no_progress && !a.quiet;
   if (!a.family.empty()) {
     if (!a.scenarios.empty()) throw Error("gap: give scenario files or --family, not both");
     GeneratorOptions g;
@@ -151,7 +154,11 @@ GapStudySpec gap_spec_of(const GapFlags& a, std::ostream& err) {
   return spec;
 }
 
-GapStudy run_gap_study(const GapStudySpec& spec, const CapabilityData& data) {
+namespace {
+
+// the study of `jobs` (gap_jobs of `spec`), each scenario counted by `progress` as it ends
+GapStudy run_gap_jobs(const GapStudySpec& spec, const CapabilityData& data, std::vector<GapJob> jobs,
+                      ProgressMeter& progress) {
   spec.sim.validate();
   // the runs' utility function: KS's planners rank tasks by it in the runs, so the oracles of the
   // ks- columns and the bounds do too
@@ -165,7 +172,6 @@ GapStudy run_gap_study(const GapStudySpec& spec, const CapabilityData& data) {
   std::vector<AllocatorColumn> columns;
   for (const std::string& n : study.allocators) columns.push_back(parse_column(n));
 
-  std::vector<GapJob> jobs = gap_jobs(spec);
   // every row is a function of its job alone, so the thread count does not change the study
   parallel_for(jobs.size(), spec.threads, [&](std::size_t i) {
     GapJob& job = jobs[i];
@@ -195,8 +201,19 @@ GapStudy run_gap_study(const GapStudySpec& spec, const CapabilityData& data) {
       }
       row.achieved.push_back(completed_profit(r, study.profit));
     }
+    progress.advance();
   });
   for (GapJob& j : jobs) study.rows.push_back(std::move(j.row));
+  return study;
+}
+
+}  // namespace
+
+GapStudy run_gap_study(const GapStudySpec& spec, const CapabilityData& data) {
+  std::vector<GapJob> jobs = gap_jobs(spec);
+  ProgressMeter progress("gap", "scenarios", jobs.size(), spec.progress);
+  GapStudy study = run_gap_jobs(spec, data, std::move(jobs), progress);
+  progress.finish();
   return study;
 }
 
@@ -223,18 +240,28 @@ void write_gap_outputs(const GapStudy& study, const std::string& out) {
 
 void run_online_study(const GapStudySpec& spec, const CapabilityData& data, std::ostream& table,
                       const std::string& out) {
-  // the same sets with robots placed at random and at the centre
-  GapStudy all;
+  // the same sets with robots placed at random and at the centre, on one progress line
+  std::vector<GapStudySpec> parts;
+  std::vector<std::vector<GapJob>> part_jobs;
+  std::size_t scenarios = 0;
   for (bool central : {false, true}) {
     GapStudySpec s = spec;
     s.allocators = {"uf", "rs", "cnp", "ks-firstfit", "ks-exact"};
     if (s.generate) s.generate->family.central = central;
-    GapStudy part = run_gap_study(s, data);
+    part_jobs.push_back(gap_jobs(s));
+    scenarios += part_jobs.back().size();
+    parts.push_back(std::move(s));
+  }
+  ProgressMeter progress("hardness online", "scenarios", scenarios, spec.progress);
+  GapStudy all;
+  for (std::size_t p = 0; p < parts.size(); ++p) {
+    GapStudy part = run_gap_jobs(parts[p], data, std::move(part_jobs[p]), progress);
     check_gap_chain(part);
     all.allocators = part.allocators;
     all.profit = part.profit;
     for (GapRow& row : part.rows) all.rows.push_back(std::move(row));
   }
+  progress.finish();
   std::vector<std::string> keys;
   for (const GapRow& row : all.rows) {
     char k[64];

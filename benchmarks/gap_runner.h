@@ -68,6 +68,8 @@ struct GapFlags {
   std::string out;
   std::string allocators = "uf,rs,cnp,ks-firstfit,ks-exact,ks-route";
   bool no_lp = false;
+  bool no_progress = false;  // no progress line, even on a terminal
+  bool quiet = false;        // the table only: no progress line, no notes
   OracleFlags model;
 };
 
@@ -80,6 +82,7 @@ struct GapStudySpec {
   SimOptions sim;                            // the runs' setting; its utility also ranks the oracles' tasks
   Area area;                                 // of the files without `area<w,h>.`, and of the generated ones
   int threads = 0;                           // worker threads; 0: one per core
+  bool progress = false;                     // a progress line of the scenarios on a terminal's stderr
 };
 
 // the columns an allocator name stands for
@@ -96,7 +99,8 @@ AllocatorColumn parse_column(const std::string& name);
 GapStudy run_gap_study(const GapStudySpec& spec, const CapabilityData& data);
 
 // the study the flags describe: its scenarios (the files, or a generated set), columns and
-// options; the configuration's notes go to `err`; throws dta::Error on a bad list or option
+// options; the configuration's notes go to `err` (nowhere with --quiet); throws dta::Error on
+// a bad list or option
 GapStudySpec gap_spec_of(const GapFlags& flags, std::ostream& err);
 
 // The chain every row must satisfy (achieved <= best bound); a violation is a bug worth

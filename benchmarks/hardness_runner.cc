@@ -9,6 +9,7 @@
 #include "model/file_io.h"
 #include "model/generator.h"
 #include "model/lists.h"
+#include "model/progress.h"
 #include "model/random.h"
 #include "oracle/oracles.h"
 #include "oracle/reduction.h"
@@ -97,6 +98,9 @@ void run_reduction_study(const ReductionStudySpec& a, const CapabilityData& data
   std::ostringstream csv;
   csv << "class,n,m,seed,mkp_value,oracle_value,equal,mkp_seconds,oracle_seconds\n";
   table << "| class | n | m | instances | equal | mean MKP optimum |\n|---|---:|---:|---:|---:|---:|\n";
+  ProgressMeter progress("hardness reduce", "instances",
+                         a.classes.size() * a.n.size() * a.m.size() * static_cast<std::size_t>(std::max(0, a.count)),
+                         a.progress);
   int mismatches = 0;
   for (const std::string& cn : a.classes) {
     const solvers::InstanceClass c = solvers::instance_class_of_flag(cn, "--class");
@@ -126,13 +130,16 @@ void run_reduction_study(const ReductionStudySpec& a, const CapabilityData& data
           sum += static_cast<double>(d.value);
           csv << cn << ',' << n << ',' << m << ',' << g.seed << ',' << d.value << ',' << o.objective * red.profit_unit
               << ',' << (same ? 1 : 0) << ',' << d.seconds << ',' << o.seconds << '\n';
+          progress.advance();
         }
         char mean[32];
         std::snprintf(mean, sizeof mean, "%.2f", a.count > 0 ? sum / a.count : 0.0);
+        progress.clear();  // the row goes where the progress line was, on a shared terminal
         table << "| " << cn << " | " << n << " | " << m << " | " << a.count << " | " << equal << " | " << mean << " |\n";
       }
     }
   }
+  progress.finish();
   write_csv(a.out, "reduction.csv", csv.str());
   if (mismatches > 0) {
     throw Error("reduction: " + std::to_string(mismatches) + " instances where the exact oracle and the MKP solver differ");
@@ -153,6 +160,10 @@ void run_growth_study(const GrowthStudySpec& a, std::ostream& table) {
   std::vector<GrowthSolver> solver_list;
   for (const std::string& sn : a.solvers) solver_list.push_back(parse_growth_solver(sn));
   if (solver_list.empty()) throw Error("growth: --solver is empty");
+  ProgressMeter progress("hardness growth", "solves",
+                         solver_list.size() * a.classes.size() * a.n.size() * a.m.size() *
+                             static_cast<std::size_t>(std::max(0, a.count)),
+                         a.progress);
   for (GrowthSolver solver : solver_list) {
     const char* sname = solver == GrowthSolver::Mkp ? "mkp" : "gap";
     for (const std::string& cn : a.classes) {
@@ -174,7 +185,9 @@ void run_growth_study(const GrowthStudySpec& a, std::ostream& table) {
             try {
               mkp = solvers::generate_mkp(g);
             } catch (const Error&) {
-              break;  // no instance of this shape exists for the generator (too few items per knapsack)
+              // no instance of this shape exists for the generator (too few items per knapsack)
+              progress.skip(static_cast<std::size_t>(a.count - k));
+              break;
             }
             const GrowthSolve r = growth_solve(solver, mkp, a);
             secs.push_back(r.seconds);
@@ -184,7 +197,9 @@ void run_growth_study(const GrowthStudySpec& a, std::ostream& table) {
             csv << sname << ',' << cn << ',' << a.capacities << ',' << n << ',' << m << ',' << g.seed << ','
                 << std::string(solvers::to_string(r.status)) << ',' << r.value << ',' << r.upper_bound << ',' << r.nodes
                 << ',' << r.seconds << '\n';
+            progress.advance();
           }
+          progress.clear();  // the row goes where the progress line was, on a shared terminal
           if (secs.empty()) {
             table << "| " << sname << " | " << cn << " | " << n << " | " << m
                   << " | 0 | - | - | - | - | - | - |  (the generator has no instance)\n";
@@ -203,6 +218,7 @@ void run_growth_study(const GrowthStudySpec& a, std::ostream& table) {
       }
     }
   }
+  progress.finish();
   write_csv(a.out, "growth.csv", csv.str());
 }
 
@@ -220,6 +236,7 @@ void run_reduction_command(const ReductionFlags& a, const CapabilityData& data, 
   s.seed = a.seed;
   s.range = a.range;
   s.out = a.out;
+  s.progress = !a.no_progress && !a.quiet;
   run_reduction_study(s, data, out);
 }
 
@@ -236,6 +253,7 @@ void run_growth_command(const GrowthFlags& a, std::ostream& table) {
   s.node_limit = a.node_limit;
   s.time_limit = a.time_limit;
   s.out = a.out;
+  s.progress = !a.no_progress && !a.quiet;
   run_growth_study(s, table);
 }
 

@@ -5,7 +5,8 @@
 //           docs/model.md#knapsack-view); the exact oracle on it must return the MKP optimum.
 //   growth: runtime, nodes and proven share of the exact solvers against n, m and the class.
 //
-// Both print a Markdown table row by row to `table` (a long study shows its progress) and write
+// Both print a Markdown table row by row to `table` (a long study shows its progress, and a
+// progress line of the instances on standard error when it is a terminal) and write
 // their CSV of every instance into `out` unless it is empty. Instance k of a cell (class, n, m)
 // has the seed derive_seed(seed, {class, n, m, k}).
 #pragma once
@@ -28,6 +29,7 @@ struct ReductionStudySpec {
   bool priority = false;             // profits 60/p with p random in 1..5; else equal profits
   std::int64_t range = 100;          // weights up to about this (distance units)
   std::string out;                   // write reduction.csv here (empty: nowhere)
+  bool progress = false;             // a progress line of the instances on a terminal's stderr
 };
 
 // The generated instances of `spec` through the reduction; throws dta::Error if the exact
@@ -52,6 +54,7 @@ struct GrowthStudySpec {
   std::int64_t node_limit = 1'000'000;         // per solve (0: none)
   double time_limit = 2.0;                     // per solve, seconds (0: none)
   std::string out;                             // write growth.csv here (empty: nowhere)
+  bool progress = false;                       // a progress line of the solves on a terminal's stderr
 };
 
 // Solves every instance of every cell with each solver and prints one table row per cell
@@ -71,6 +74,8 @@ struct ReductionFlags {
   std::string profit = "count";  // count or priority
   std::int64_t range = 100;
   std::string out;
+  bool no_progress = false;  // no progress line, even on a terminal
+  bool quiet = false;        // the table only (there are no notes): no progress line
 };
 void run_reduction_command(const ReductionFlags& flags, const CapabilityData& data, std::ostream& out);
 
@@ -87,6 +92,8 @@ struct GrowthFlags {
   std::string capacities = "sim";
   std::string solvers = "mkp";
   std::string out;
+  bool no_progress = false;  // no progress line, even on a terminal
+  bool quiet = false;        // the table only (there are no notes): no progress line
 };
 void run_growth_command(const GrowthFlags& flags, std::ostream& table);
 

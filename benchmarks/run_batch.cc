@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "model/format.h"
+#include "model/progress.h"
 #include "model/scenario.h"
 #include "sim/parallel.h"
 
@@ -144,12 +145,16 @@ RunBatchOutput run_batch(const RunBatchSpec& spec, const CapabilityData& data) {
     for (AllocatorKind k : spec.allocators) jobs.push_back(Job{i, k, {}, {}});
   }
   // every job writes only its own slot, so the thread count does not change the output
+  // one file's runs are quick: the line is for many
+  ProgressMeter progress("run", "runs", jobs.size(), spec.progress && spec.files.size() > 1);
   parallel_for(jobs.size(), spec.threads, [&](std::size_t j) {
     Job& job = jobs[j];
     job.trace.start(spec.files[job.scenario], scenarios[job.scenario], job.allocator);
     job.result = run(scenarios[job.scenario], data, job.allocator, spec.options, spec.seed,
                      spec.trace ? &job.trace : nullptr);
+    progress.advance();
   });
+  progress.finish();
 
   RunBatchOutput out;
   std::string csv = csv_header();

@@ -27,6 +27,7 @@ struct RunBatchSpec {
   int threads = 1;                         // runs at once, >= 1
   bool json = false;                       // JSON array (with tasks and robots) instead of CSV
   bool trace = false;                      // also collect the event log of every run
+  bool progress = false;                   // a progress line of the runs on a terminal's stderr (> 1 file)
 };
 
 struct RunBatchOutput {

@@ -11,6 +11,7 @@
 #include "model/file_io.h"
 #include "model/format.h"
 #include "model/hash.h"
+#include "model/progress.h"
 #include "model/lists.h"
 #include "model/random.h"
 #include "model/seed_streams.h"
@@ -105,7 +106,9 @@ void apply_bound(ParamSpace& space, const std::string& text) {
   }
 }
 
-void run_tune_study(const TuneStudyArgs& a, const std::string& data_dir, std::ostream& out, std::ostream& err) {
+void run_tune_study(const TuneStudyArgs& a, const std::string& data_dir, std::ostream& out, std::ostream& err_stream) {
+  std::ostream none(nullptr);  // --quiet: the notes go nowhere
+  std::ostream& err = a.quiet ? none : err_stream;
   const BaseConfig base = read_base(a.config, err);
   TuneOptions o;
   o.space.base.utility = base.sim.utility;
@@ -152,10 +155,13 @@ void run_tune_study(const TuneStudyArgs& a, const std::string& data_dir, std::os
   if (o.test < 1000) err << "dta tune: note: a test pool of " << o.test << " scenarios is below the recommended 1000\n";
   const CapabilityData data = CapabilityData::load(data_dir);
   SimPoolEvaluator evaluator(data, sim, allocator, o.objective, a.threads);
+  ProgressMeter progress("tune", "runs", 0, !a.no_progress && !a.quiet);
+  o.progress = &progress;
   const TuneReport r = run_tuning(o, evaluator);
+  progress.finish();
   write_file_atomically((std::filesystem::path(a.out) / "best.cfg").string(),
                         picked_config_text(base.file, r, o.objective.maximize(), allocator));
-  out << r.markdown << "\n";
+  if (!a.quiet) out << r.markdown << "\n";
   char line[400];
   std::snprintf(line, sizeof line,
                 "tune: %d evaluations logged in %.2f s wall time on %d threads; outputs in %s (best.cfg, result.json, "
@@ -165,7 +171,9 @@ void run_tune_study(const TuneStudyArgs& a, const std::string& data_dir, std::os
   out << line;
 }
 
-void run_eval_study(const EvalStudyArgs& a, const std::string& data_dir, std::ostream& out, std::ostream& err) {
+void run_eval_study(const EvalStudyArgs& a, const std::string& data_dir, std::ostream& out, std::ostream& err_stream) {
+  std::ostream none(nullptr);  // --quiet: the notes go nowhere
+  std::ostream& err = a.quiet ? none : err_stream;
   const BaseConfig base = read_base(a.config, err, a.normalize);
   TunedSetting t;
   t.utility = base.sim.utility;

@@ -62,10 +62,13 @@ struct TuneStudyArgs {
   double weight_floor = 0.0;
   std::string simplex = "stick";
   bool no_random = false;
+  bool no_progress = false;  // no progress line, even on a terminal
+  bool quiet = false;        // only the summary line: no report, progress or notes
 };
 
 // Runs the tuning with the capability data of `data_dir`: the report and a summary line on
-// `out`, notes (ignored config keys, a small test pool) on `err`. Throws dta::Error on bad input.
+// `out`, notes (ignored config keys, a small test pool) on `err`, and a progress line of the
+// scenario runs on standard error when it is a terminal. Throws dta::Error on bad input.
 void run_tune_study(const TuneStudyArgs& args, const std::string& data_dir, std::ostream& out, std::ostream& err);
 
 // the flags of `dta eval`, as given
@@ -82,11 +85,12 @@ struct EvalStudyArgs {
   std::string objective = "pct_complete";
   std::string allocator = "uf";
   std::string config;
+  bool quiet = false;  // no notes on `err`
 };
 
 // One setting on one scenario and seed: the metrics, then the cost to minimise as the last line
 // of `out` (irace's target-runner form: -J for a maximised objective, 1e12 when J is undefined,
-// which is also noted on `err`).
+// which is also noted on `err` unless quiet).
 void run_eval_study(const EvalStudyArgs& args, const std::string& data_dir, std::ostream& out, std::ostream& err);
 
 }  // namespace dta

@@ -198,6 +198,7 @@ std::vector<std::optional<double>> SimPoolEvaluator::scores(const TunedSetting& 
   parallel_for(pool.size(), threads_, [&](std::size_t i) {
     const Scenario s = generate_scenario_from_seed(pool[i].key, pool[i].scenario_seed, *data_);
     out[i] = evaluate_one(s, *data_, base_, allocator_, setting, objective_, pool[i].run_seed);
+    count_scored();
   });
   return out;
 }
@@ -206,7 +207,10 @@ std::vector<std::optional<double>> FunctionPoolEvaluator::scores(const TunedSett
                                                                  const std::vector<PoolEntry>& pool) {
   std::vector<std::optional<double>> out;
   out.reserve(pool.size());
-  for (const PoolEntry& e : pool) out.push_back(f_(setting, e));
+  for (const PoolEntry& e : pool) {
+    out.push_back(f_(setting, e));
+    count_scored();
+  }
   return out;
 }
 
@@ -381,7 +385,8 @@ PoolMean pool_mean(const std::vector<std::optional<double>>& scores, bool maximi
 // one repeat's logged evaluations
 class Session {
  public:
-  Session(EvaluationLog& log, PoolEvaluator& ev, bool maximize) : log_(log), ev_(ev), maximize_(maximize) {}
+  Session(EvaluationLog& log, PoolEvaluator& ev, bool maximize, ProgressMeter* progress)
+      : log_(log), ev_(ev), maximize_(maximize), progress_(progress) {}
 
   Evaluation evaluate(const std::string& phase, const std::string& label, const std::vector<double>& x,
                       const TunedSetting& setting, const std::vector<PoolEntry>& pool) {
@@ -397,6 +402,7 @@ class Session {
       e.undefined = hit->second;
       e.replayed = true;
       ++replayed_;
+      if (progress_) progress_->skip(pool.size());
     } else {
       const auto t0 = Clock::now();
       const PoolMean m = pool_mean(ev_.scores(setting, pool), maximize_);
@@ -413,6 +419,7 @@ class Session {
   EvaluationLog& log_;
   PoolEvaluator& ev_;
   bool maximize_;
+  ProgressMeter* progress_;
   int next_ = 0;
   int replayed_ = 0;
 };
@@ -482,6 +489,33 @@ TuneReport run_tuning(const TuneOptions& o, PoolEvaluator& evaluator) {
     if (held.count(e.scenario_seed)) throw Error("tune: the validation and test pools share a scenario seed");
   }
 
+  // the progress meter counts scenario runs: at first every one the tuning can make, less the
+  // unspent budget of a search that stops early and the candidates it does not find
+  ProgressMeter* const progress = o.progress;
+  auto plan_fewer = [&](std::size_t runs) {
+    if (progress) progress->set_total(progress->total() - std::min(runs, progress->total()));
+  };
+  struct ProgressHook {  // the evaluator counts for this call only
+    PoolEvaluator& evaluator;
+    ~ProgressHook() { evaluator.set_progress(nullptr); }
+  };
+  const ProgressHook hook{evaluator};
+  if (progress) {
+    std::size_t references = 1;
+    for (const NamedWeights& nw : study_weight_sets()) {
+      TunedSetting t = o.space.base;
+      t.utility.weights = nw.weights;
+      if (!(t == o.space.base)) ++references;
+    }
+    const auto budget = static_cast<std::size_t>(o.search.budget);
+    const std::size_t on_train = references + budget + (o.random_reference ? budget : 0);
+    const std::size_t on_validation = 1 + static_cast<std::size_t>(o.candidates) + (o.random_reference ? 1 : 0);
+    // each repeat scores its pick on the test pool; the default's test scores are shared
+    const std::size_t per_repeat = static_cast<std::size_t>(o.train) * on_train + validation.size() * on_validation + test.size();
+    progress->set_total(static_cast<std::size_t>(o.repeat) * per_repeat + test.size());
+    evaluator.set_progress(progress);
+  }
+
   TuneReport report;
   std::optional<std::vector<std::optional<double>>> test_default;  // shared by the repeats
   double test_seconds = 0.0;
@@ -496,7 +530,7 @@ TuneReport run_tuning(const TuneOptions& o, PoolEvaluator& evaluator) {
     }
     const std::string log_name = o.repeat == 1 ? "evaluations.csv" : "evaluations-r" + std::to_string(r) + ".csv";
     EvaluationLog log((fs::path(o.out_dir) / log_name).string(), o.space.variable_names());
-    Session session(log, evaluator, maximize);
+    Session session(log, evaluator, maximize, progress);
 
     // references on train: the default and the study's five weight sets
     const TunedSetting base = o.space.base;
@@ -533,6 +567,7 @@ TuneReport run_tuning(const TuneOptions& o, PoolEvaluator& evaluator) {
     rr.termination = sr.termination;
     rr.restarts = sr.restarts;
     rr.search_evaluations = sr.evaluations;
+    plan_fewer(train.size() * static_cast<std::size_t>(std::max(0, o.search.budget - sr.evaluations)));
     const std::vector<Evaluation> search_history = history;
 
     // the random search with the same budget, a reference
@@ -547,6 +582,7 @@ TuneReport run_tuning(const TuneOptions& o, PoolEvaluator& evaluator) {
       rp.equality = nullptr;
       const SearchResult rs = search(rp, ro);
       rr.random_evaluations = rs.evaluations;
+      plan_fewer(train.size() * static_cast<std::size_t>(std::max(0, o.search.budget - rs.evaluations)));
       rr.best_random_train = rs.best_value;
       for (const Evaluation& e : history) {
         if (!random_best || better(e.objective, random_best->objective, maximize)) random_best = e;
@@ -566,6 +602,7 @@ TuneReport run_tuning(const TuneOptions& o, PoolEvaluator& evaluator) {
       for (const Evaluation* p : picks) seen = seen || p->setting == e->setting;
       if (!seen) picks.push_back(e);
     }
+    plan_fewer(validation.size() * (static_cast<std::size_t>(o.candidates) - picks.size()));
     const int before_validation = session.count();
     const Evaluation val_default = session.evaluate("validation", "default", {}, base, validation);
     rr.validation_default = val_default.objective;

@@ -25,6 +25,7 @@
 
 #include "model/capability_data.h"
 #include "model/generator.h"
+#include "model/progress.h"
 #include "sim/allocator.h"
 #include "sim/run.h"
 #include "tuning/paired_stats.h"
@@ -95,6 +96,16 @@ class PoolEvaluator {
   virtual ~PoolEvaluator() = default;
   virtual std::vector<std::optional<double>> scores(const TunedSetting& setting,
                                                     const std::vector<PoolEntry>& pool) = 0;
+  // advance()d once per scenario scored from now on (nullptr: none); run_tuning sets it
+  void set_progress(ProgressMeter* meter) { progress_ = meter; }
+
+ protected:
+  void count_scored() const {
+    if (progress_) progress_->advance();
+  }
+
+ private:
+  ProgressMeter* progress_ = nullptr;
 };
 
 // The simulator, in parallel over the scenarios of a pool (oneTBB, `threads` workers; 0 = all).
@@ -138,6 +149,9 @@ struct TuneOptions {
   std::uint64_t seed = 1;           // pools, search, bootstrap
   std::string out_dir;              // outputs and the evaluation log (created if missing)
   std::string settings_text;        // extra settings that change results (allocator, config), for the fingerprint
+  // counts the scenario runs of the whole tuning (its total set by run_tuning, evaluations
+  // answered from the log skipped); nullptr: none. Not part of the fingerprint.
+  ProgressMeter* progress = nullptr;
   // throws dta::Error naming the bad field
   void validate() const;
 };

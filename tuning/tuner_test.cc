@@ -219,6 +219,35 @@ TEST(Tuner, AFolderOfAnotherCommandIsRefused) {
   EXPECT_THROW(run_tuning(o, ev), Error);
 }
 
+TEST(Tuner, ProgressCountsEveryScenarioRunUpToItsTotal) {
+  for (bool random_reference : {true, false}) {
+    for (Algorithm alg : {Algorithm::Bobyqa, Algorithm::Random}) {
+      const std::string dir = fresh_dir(std::string("progress_") + std::string(to_string(alg)) +
+                                        (random_reference ? "_random" : ""));
+      TuneOptions o = small_options(dir);
+      o.search.algorithm = alg;
+      o.random_reference = random_reference;
+      o.repeat = 2;
+      o.candidates = 50;  // more than the search finds distinct: the total drops the rest
+      ProgressMeter meter("tune", "runs", 0, false);
+      o.progress = &meter;
+      FunctionPoolEvaluator ev(cheap);
+      run_tuning(o, ev);
+      EXPECT_GT(meter.done(), 0u);
+      EXPECT_EQ(meter.done(), meter.total()) << to_string(alg) << " random " << random_reference;
+      // a rerun over the finished log answers from it: all of it skipped, again to the total
+      ProgressMeter again("tune", "runs", 0, false);
+      o.progress = &again;
+      run_tuning(o, ev);
+      EXPECT_EQ(again.done(), meter.done());
+      EXPECT_EQ(again.total(), meter.total());
+      // the evaluator stops counting when the call returns
+      ev.scores(o.space.base, make_pool(o.pools, PoolKind::Test, 5, 1));
+      EXPECT_EQ(again.done(), meter.done());
+    }
+  }
+}
+
 TEST(Tuner, CobylaWithTheEqualityEncoding) {
   FunctionPoolEvaluator ev(cheap);
   TuneOptions o = small_options(fresh_dir("cobyla"));
