@@ -2,6 +2,7 @@
 // allocators against valid bounds, and how hard the instances are (docs/model.md#models-oracles-and-bounds).
 #include <filesystem>
 #include <iostream>
+#include <string>
 
 #include "app/allocator_flags.h"
 #include "app/cli_util.h"
@@ -48,6 +49,14 @@ void add_model_flags(CLI::App* cmd, OracleFlags& f) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--route-max-tasks", f.route_tasks, "route oracle: the most tasks it takes (<= 16)")->default_val(14);
   cmd->add_option("--route-max-robots", f.route_robots, "route oracle: the most robots it takes (<= 8)")->default_val(3);
+}
+
+// --no-progress and --quiet of a study whose flags `f` has both
+template <typename Flags>
+void add_progress_flags(CLI::App* cmd, Flags& f, const std::string& what) {
+  cmd->add_flag("--no-progress", f.no_progress,
+                "no progress line of " + what + " (shown on standard error when it is a terminal)");
+  cmd->add_flag("--quiet", f.quiet, "the table only: no progress line and no notes on standard error");
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -113,6 +122,7 @@ void add_oracle_commands(CLI::App& root, const GlobalOptions& global) {
         ->default_val("uf,rs,cnp,ks-firstfit,ks-exact,ks-route");
     add_deprecated_option(cmd, "--allocators", "--allocator", a->allocators);
     cmd->add_flag("--no-lp", a->no_lp, "skip the Ipopt LP bound");
+    add_progress_flags(cmd, *a, "the scenarios");
     add_model_flags(cmd, a->model);
     cmd->callback([a, &global] {
       const GapStudySpec spec = gap_spec_of(*a, std::cerr);
@@ -150,6 +160,7 @@ void add_oracle_commands(CLI::App& root, const GlobalOptions& global) {
     red->add_option("--profit", r->profit, "count (equal profits) or priority (profits 60/p, p random)")->default_val("count");
     red->add_option("--range", r->range, "weights up to about this (distance units)")->default_val(100);
     red->add_option("--out", r->out, "write reduction.csv here");
+    add_progress_flags(red, *r, "the instances");
     red->callback([r, &global] {
       std::vector<NamedPath> outputs = {{"--write-scenario", r->write_scenario}};
       if (!r->out.empty()) outputs.push_back({"--out's", (std::filesystem::path(r->out) / "reduction.csv").string()});
@@ -171,6 +182,7 @@ void add_oracle_commands(CLI::App& root, const GlobalOptions& global) {
     gr->add_option("--solver", g->solvers, "solvers, comma separated: mkp (solve_mkp), gap (solve_gap's own search)")
         ->default_val("mkp");
     gr->add_option("--out", g->out, "write growth.csv here");
+    add_progress_flags(gr, *g, "the solves");
     gr->callback([g] { run_growth_command(*g, std::cout); });
 
     auto o = std::make_shared<GapFlags>();
@@ -184,6 +196,7 @@ void add_oracle_commands(CLI::App& root, const GlobalOptions& global) {
     on->add_option("--threads", o->threads, "worker threads (0: one per core)")->default_val(0)->check(CLI::Range(0, 4096));
     on->add_option("--out", o->out, "write online.csv here");
     on->add_flag("--no-lp", o->no_lp, "skip the Ipopt LP bound");
+    add_progress_flags(on, *o, "the scenarios");
     add_model_flags(on, o->model);
     on->callback([o, &global] {
       const CapabilityData data = load_data(global);

@@ -28,12 +28,15 @@ struct RunFlags {
   std::string format = "csv";
   std::string out;
   std::string trace;
+  bool no_progress = false;
+  bool quiet = false;
   SimFlags sim;
 };
 
 void do_run(const RunFlags& f, const GlobalOptions& global) {
   if (f.format != "csv" && f.format != "json") throw Error("--format must be csv or json, not '" + f.format + "'");
-  const SimSetup setup = make_setup(f.sim);
+  std::ostream none(nullptr);  // --quiet: the notes go nowhere
+  const SimSetup setup = make_setup(f.sim, f.quiet ? none : std::cerr);
   RunBatchSpec spec;
   spec.files = f.scenarios.empty() ? setup.scenarios_from_config : f.scenarios;
   if (spec.files.empty()) throw Error("no scenario: name scenario files, or a --config with ScenarioFileName.N keys");
@@ -46,6 +49,7 @@ void do_run(const RunFlags& f, const GlobalOptions& global) {
   spec.threads = f.threads;
   spec.json = f.format == "json";
   spec.trace = !f.trace.empty();
+  spec.progress = !f.no_progress && !f.quiet;
   const RunBatchOutput out = run_batch(spec, data);
   if (f.out.empty()) std::cout << out.results;
   else write_file_atomically(f.out, out.results);
@@ -83,6 +87,9 @@ void add_run_commands(CLI::App& root, const GlobalOptions& global) {
     cmd->add_option("--format", f->format, "csv or json")->default_val("csv");
     cmd->add_option("--out", f->out, "write the results here (default: standard output)");
     cmd->add_option("--trace", f->trace, "write the event log (cycle, event, robot, task, x, y) as CSV here");
+    cmd->add_flag("--no-progress", f->no_progress,
+                  "no progress line (shown on standard error when it is a terminal and there are several files)");
+    cmd->add_flag("--quiet", f->quiet, "the results only: no progress line and no notes on standard error");
     add_sim_flags(cmd, f->sim);
     cmd->callback([f, &global] { do_run(*f, global); });
   }

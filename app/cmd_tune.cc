@@ -52,6 +52,9 @@ void add_tune_commands(CLI::App& root, const GlobalOptions& global) {
   tune->add_option("--simplex", ta->simplex, "weights encoding: stick (stick-breaking, any algorithm) or equality "
                                               "(cobyla with an equality constraint)")->capture_default_str();
   tune->add_flag("--no-random-reference", ta->no_random, "skip the random search with the same budget");
+  tune->add_flag("--no-progress", ta->no_progress,
+                 "no progress line of the scenario runs (shown on standard error when it is a terminal)");
+  tune->add_flag("--quiet", ta->quiet, "print only the final line: no report (it is in OUT/report.md), progress or notes");
   tune->callback([ta, &global] { run_tune_study(*ta, data_dir(global), std::cout, std::cerr); });
 
   auto ea = std::make_shared<EvalStudyArgs>();
@@ -70,6 +73,7 @@ void add_tune_commands(CLI::App& root, const GlobalOptions& global) {
   ev->add_option("--objective", ea->objective, "a metric, or metric:weight,...")->capture_default_str();
   ev->add_option("--allocator", ea->allocator, "the allocator:" + allocators_help())->capture_default_str();
   ev->add_option("--config", ea->config, "a study configuration file")->check(CLI::ExistingFile);
+  ev->add_flag("--quiet", ea->quiet, "no notes on standard error (ignored configuration keys, an undefined objective)");
   ev->callback([ea, &global] { run_eval_study(*ea, data_dir(global), std::cout, std::cerr); });
 }
 

@@ -18,8 +18,10 @@ void add_sim_flags(CLI::App* cmd, SimFlags& f) {
   add_allocator_flags(cmd, f.allocator);
 }
 
-SimSetup make_setup(const SimFlags& f) {
-  SimSetup s = read_sim_setup(f.setup, std::cerr);
+SimSetup make_setup(const SimFlags& f) { return make_setup(f, std::cerr); }
+
+SimSetup make_setup(const SimFlags& f, std::ostream& notes) {
+  SimSetup s = read_sim_setup(f.setup, notes);
   apply_allocator_flags(f.allocator, s.options);
   s.options.validate();
   return s;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <ostream>
 
 #include "app/allocator_flags.h"
 #include "sim/sim_setup.h"
@@ -17,7 +18,9 @@ struct SimFlags {
 
 void add_sim_flags(CLI::App* cmd, SimFlags& f);
 
-// the configuration, then --set, --normalize-weights and the flags (sim/sim_setup.h), validated
+// the configuration, then --set, --normalize-weights and the flags (sim/sim_setup.h), validated;
+// the configuration's notes go to standard error, or to `notes`
 SimSetup make_setup(const SimFlags& f);
+SimSetup make_setup(const SimFlags& f, std::ostream& notes);
 
 }  // namespace dta::app
