@@ -29,6 +29,11 @@ std::vector<NamedPath> scenario_inputs(const std::vector<std::string>& scenarios
   return inputs;
 }
 
+void add_run_seed_option(CLI::App* cmd, std::uint64_t& seed) {
+  cmd->add_option("--run-seed", seed, "seed of the runs (RS streams, message loss)")->default_val(1);
+  add_deprecated_option(cmd, "--seed", "--run-seed", seed);
+}
+
 void deprecation_note(const std::string& old_name, const std::string& new_name) {
   std::cerr << "dta: note: " << old_name << " is deprecated; use " << new_name << "\n";
 }
@@ -122,6 +127,14 @@ std::string usage_error_line(CLI::App& root, const CLI::ParseError& error) {
     if (const std::string guess = nearest(sub_names, word); !guess.empty()) message += "; did you mean '" + guess + "'?";
   } else if (no_subcommand) {
     message = "`" + where + "` needs a subcommand: " + joined(sub_names);
+  } else if (message.rfind(": ", 0) == 0) {
+    // CLI11 names a hidden option (an old spelling) by an empty name: the one given is it
+    for (const CLI::Option* o : app->get_options()) {
+      if (o->get_group().empty() && o->count() > 0 && !o->get_lnames().empty()) {
+        message = "--" + o->get_lnames().front() + message;
+        break;
+      }
+    }
   }
   return message + " (see `" + where + " --help`)";
 }

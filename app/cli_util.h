@@ -36,6 +36,11 @@ CLI::Option* add_deprecated_option(CLI::App* cmd, const std::string& old_name, c
       ->group("")
       ->each([old_name, new_name](const std::string&) { deprecation_note(old_name, new_name); });
 }
+// --run-seed N, the seed of a command's runs (RS streams, message loss; default 1), and its old
+// spelling --seed on the commands that generate no scenario (run, replay, utility), where
+// --seed now names nothing else
+void add_run_seed_option(CLI::App* cmd, std::uint64_t& seed);
+
 // --data-dir, else the shipped data/ (or $DTA_DATA_DIR)
 std::string data_dir(const GlobalOptions& global);
 

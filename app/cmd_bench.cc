@@ -7,10 +7,14 @@
 
 #include "app/allocator_flags.h"
 #include "app/cli_util.h"
+#include "app/sim_flags.h"
 #include "app/commands.h"
 #include "benchmarks/suites.h"
 #include "plots/plots.h"
 #include "model/generator.h"
+#include "model/lists.h"
+#include "sim/allocator_registry.h"
+#include "sim/sim_setup.h"
 #include "benchmarks/bench_results.h"
 #include "benchmarks/harness.h"
 #include "sim/parallel.h"
@@ -34,26 +38,41 @@ void run_generate(const GenerateArgs& a, const GlobalOptions& global) {
 }
 
 struct BenchArgs {
-  std::string suite;
-  int scenarios_per_set = 0;
+  std::string suite = "comparison";
+  std::string families;     // --family: comma list (empty: the suite's)
+  std::string tasks;        // --tasks
+  std::string robots;       // --robots
+  std::string allocators;   // --allocator
+  int count = 0;            // --count: scenarios per set (0: the suite's)
   int threads = 0;
   std::uint64_t seed = 1;
   std::string out;
   std::string scenarios;
   std::string shard = "0/1";
-  SimSetupFlags setting;  // --config, --set, --normalize-weights
+  std::string format = "md";  // what goes to standard output: md tables, csv runs, json aggregates
+  SimSetupFlags setting;  // --config, --set, --normalize-weights and the run options
   bool no_progress = false;
   bool quiet = false;
   bool plots = false;  // --plots: draw the charts into OUT/plots at the end
   AllocatorFlags allocator;  // communication range and the baselines' parameters
 };
 
+// the suite with the grid of the flags
+SuiteDef chosen_suite(const BenchArgs& a) {
+  SuiteGrid grid;
+  if (!a.families.empty()) grid.families = split_names(a.families);
+  if (!a.tasks.empty()) grid.task_counts = parse_count_list(a.tasks, "--tasks");
+  if (!a.robots.empty()) grid.robot_counts = parse_count_list(a.robots, "--robots");
+  if (!a.allocators.empty()) grid.allocators = parse_allocator_list(a.allocators);
+  return choose_grid(find_suite(a.suite), grid);
+}
+
 void run_bench_command(const BenchArgs& a, const GlobalOptions& global) {
   const auto t0 = std::chrono::steady_clock::now();
-  const SuiteDef& suite = find_suite(a.suite);
+  const SuiteDef suite = chosen_suite(a);
   SuiteRunOptions opts;
   std::vector<std::string> plot_methods;  // PlotMethodNames.N of --config that name charts
-  opts.scenarios_per_set = a.scenarios_per_set;
+  opts.scenarios_per_set = a.count;
   opts.seed = a.seed;
   opts.scenarios_dir = a.scenarios;
   const SimSetupFlags& setting = a.setting;
@@ -61,6 +80,7 @@ void run_bench_command(const BenchArgs& a, const GlobalOptions& global) {
     plot_methods = chart_methods_of(read_bench_config(setting.config, setting.normalize_weights, suite, opts, std::cerr));
   }
   apply_sets(setting.sets, setting.normalize_weights, opts.sim);
+  apply_run_flags(setting, opts.sim);
   apply_allocator_flags(a.allocator, opts.sim);
   HarnessOptions h;
   h.threads = a.threads;
@@ -75,7 +95,11 @@ void run_bench_command(const BenchArgs& a, const GlobalOptions& global) {
   const BenchPlan plan = make_plan(suite, opts);
   const HarnessReport r = run_bench(plan, data, make_runner(suite, opts, data), h);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (!a.quiet) std::cout << r.outputs.tables_md << "\n";
+  // csv and json keep standard output to the data; the summary line goes to stderr then
+  std::ostream& summary = a.format == "md" ? std::cout : std::cerr;
+  if (a.format == "csv") std::cout << r.outputs.runs_csv;
+  else if (a.format == "json") std::cout << r.outputs.aggregates_json;
+  else if (!a.quiet) std::cout << r.outputs.tables_md << "\n";
   char line[512];
   std::snprintf(line, sizeof line,
                 "bench %s: %zu runs (%zu run now, %zu resumed%s) in %.2f s wall time, %.0f runs/s on %d threads; "
@@ -84,13 +108,13 @@ void run_bench_command(const BenchArgs& a, const GlobalOptions& global) {
                 r.dropped_lines ? (", " + std::to_string(r.dropped_lines) + " torn log lines redone").c_str() : "",
                 wall, wall > 0.0 ? static_cast<double>(r.ran) / wall : 0.0,
                 worker_count(a.threads), h.out_dir.c_str());
-  std::cout << line;
+  summary << line;
   if (a.plots) {
     PlotOptions po;
     po.out_dir = h.out_dir + "/plots";
     po.methods = plot_methods;
     const PlotReport pr = plot_results(h.out_dir, po);
-    std::cout << "plots: " << pr.images.size() << " charts in " << po.out_dir << "\n";
+    summary << "plots: " << pr.images.size() << " charts in " << po.out_dir << "\n";
   }
 }
 
@@ -131,17 +155,34 @@ void add_bench_commands(CLI::App& root, const GlobalOptions& global) {
   auto bench_args = std::make_shared<BenchArgs>();
   std::string suite_help = "SUITE:";
   for (const SuiteDef& s : suites()) suite_help += "\n  " + s.name + ": " + s.description;
-  CLI::App* bench = root.add_subcommand("bench", "run one of the study's experiments in parallel (resumable)");
-  bench->add_option("suite", bench_args->suite, suite_help)->required();
-  bench->add_option("--scenarios-per-set", bench_args->scenarios_per_set, "scenarios per (tasks, robots) set (default: the suite's, 50)")
+  CLI::App* bench = root.add_subcommand(
+      "bench", "run one of the study's experiments in parallel (resumable); the grid flags change the suite's");
+  bench->add_option("suite", bench_args->suite, suite_help + "\n(default: comparison)");
+  bench->add_option("--family", bench_args->families,
+                    "families, comma separated (default: the suite's): homogeneous, random, central, multi, or the "
+                    "generator's BOMB (or another capability), ANY, MULTI, each optionally with _central");
+  bench->add_option("--tasks", bench_args->tasks, "task counts, comma separated (default: the suite's, 1,2,5,10,25,50,100)");
+  bench->add_option("--robots", bench_args->robots, "robot counts, comma separated (default: the suite's, 1,2,5,10)");
+  bench->add_option("--count", bench_args->count, "scenarios per (tasks, robots) set (default: the suite's, 50)")
       ->check(CLI::Range(1, 999999));
+  add_deprecated_option(bench, "--scenarios-per-set", "--count", bench_args->count)->check(CLI::Range(1, 999999));
+  bench->add_option("--allocator", bench_args->allocators,
+                    "allocators, comma separated, in column order: the suite's variants of each (all of `weights` "
+                    "for uf), else the allocator as it is (default: the suite's); all: the study's four:" +
+                        allocators_help());
   bench->add_option("--threads", bench_args->threads, "worker threads (default: one per core)")->check(CLI::Range(0, 4096));
-  bench->add_option("--seed", bench_args->seed, "base seed of the generated scenarios")->default_val(1);
+  bench->add_option("--seed", bench_args->seed, "base seed of the generated scenarios (each run's seed derives from its scenario's)")
+      ->default_val(1);
   bench->add_option("--out", bench_args->out, "output folder (default: bench-SUITE); rerun the same command to resume");
   bench->add_option("--scenarios", bench_args->scenarios, "read the scenarios of DIR/manifest.csv instead of generating")
       ->check(CLI::ExistingDirectory);
   bench->add_option("--shard", bench_args->shard, "run slice i of N (0-based), e.g. 0/4; combine with `dta merge`");
+  bench->add_option("--format", bench_args->format,
+                    "standard output: md (the tables, default), csv (runs.csv) or json (aggregates.json); with csv "
+                    "or json the summary line goes to stderr")
+      ->check(CLI::IsMember({"md", "csv", "json"}));
   add_setting_flags(bench, bench_args->setting);
+  add_run_option_flags(bench, bench_args->setting);
   bench->add_flag("--no-progress", bench_args->no_progress, "no progress line, even on a terminal");
   bench->add_flag("--quiet", bench_args->quiet, "print only the final line, not the tables");
   bench->add_flag("--plots", bench_args->plots, "draw the study's charts into OUT/plots at the end (gnuplot; see `dta plot`)");

@@ -104,9 +104,13 @@ void add_oracle_commands(CLI::App& root, const GlobalOptions& global) {
     cmd->add_option("--tasks", a->tasks, "generate: task counts, comma separated")->default_val("1,2,5,10");
     cmd->add_option("--robots", a->robots, "generate: robot counts, comma separated")->default_val("1,2,5");
     cmd->add_option("--count", a->count, "generate: scenarios per set")->default_val(10)->check(CLI::Range(1, 999999));
-    cmd->add_option("--seed", a->seed, "generate: base seed; also seeds the runs")->default_val(1);
+    cmd->add_option("--seed", a->seed, "generate: base seed of the scenarios")->default_val(1);
+    cmd->add_option("--run-seed", a->run_seed,
+                    "seed of every run (RS streams, message loss); default: derived from each scenario's seed");
     cmd->add_option("--threads", a->threads, "worker threads (0: one per core)")->default_val(0)->check(CLI::Range(0, 4096));
     cmd->add_option("--out", a->out, "write gap.csv, gap.json and gap.md here");
+    cmd->add_option("--format", a->format, "standard output: md (the tables, default), csv (gap.csv) or json (gap.json)")
+        ->check(CLI::IsMember({"md", "csv", "json"}));
     cmd->add_option("--allocator", a->allocators,
                     "columns, comma separated: ks-firstfit, ks-exact, ks-route (KS planned by that oracle) and any "
                     "allocator of dta run:" + allocators_help())
@@ -127,7 +131,7 @@ void add_oracle_commands(CLI::App& root, const GlobalOptions& global) {
       const GapStudy study = run_gap_study(spec, data);
       check_gap_chain(study);
       write_gap_outputs(study, a->out);
-      std::cout << gap_markdown(study);
+      std::cout << (a->format == "csv" ? gap_csv(study) : a->format == "json" ? gap_json(study) : gap_markdown(study));
     });
   }
   // dta hardness
@@ -180,7 +184,9 @@ void add_oracle_commands(CLI::App& root, const GlobalOptions& global) {
     on->add_option("--tasks", o->tasks, "task counts")->default_val("2,5,10");
     on->add_option("--robots", o->robots, "robot counts")->default_val("1,2,3");
     on->add_option("--count", o->count, "scenarios per set")->default_val(10)->check(CLI::Range(1, 999999));
-    on->add_option("--seed", o->seed, "base seed")->default_val(1);
+    on->add_option("--seed", o->seed, "base seed of the scenarios")->default_val(1);
+    on->add_option("--run-seed", o->run_seed,
+                   "seed of every run (RS streams, message loss); default: derived from each scenario's seed");
     on->add_option("--threads", o->threads, "worker threads (0: one per core)")->default_val(0)->check(CLI::Range(0, 4096));
     on->add_option("--out", o->out, "write online.csv here");
     on->add_flag("--no-lp", o->no_lp, "skip the Ipopt LP bound");

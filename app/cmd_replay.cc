@@ -60,7 +60,7 @@ void add_replay_commands(CLI::App& root, const GlobalOptions& global) {
                   "allocators, comma separated, or all (default: the configuration's MobileRobotType, else uf):" +
                       allocators_help());
   cmd->add_option("--out", args->out, "the HTML file")->default_val("run.html");
-  cmd->add_option("--seed", args->seed, "run seed")->default_val(1);
+  add_run_seed_option(cmd, args->seed);
   add_sim_flags(cmd, args->sim);
   cmd->callback([args, &global] { run_replay(*args, global); });
 }

@@ -76,7 +76,7 @@ void add_run_commands(CLI::App& root, const GlobalOptions& global) {
     cmd->add_option("--allocator", f->allocators,
                     "allocators, comma separated, or all (the study's four: uf, rs, cnp, ks); by name or the "
                     "study's class name:" + allocators_help());
-    cmd->add_option("--seed", f->seed, "run seed (RS streams, message loss)")->default_val(1);
+    add_run_seed_option(cmd, f->seed);
     cmd->add_option("--threads", f->threads, "runs at once, 0: one per core (results are the same for any count)")
         ->default_val(1)
         ->check(CLI::Range(0, 4096));
@@ -107,7 +107,7 @@ void add_run_commands(CLI::App& root, const GlobalOptions& global) {
     cmd->add_option("--robot", f->robot, "robot id as the scenario writes it (n of UAV<n>)")->required();
     cmd->add_option("--time", f->time, "cycle: the table is the robot's decision in that cycle")->required();
     cmd->add_option("--allocator", f->allocator, "whose run to replay up to that cycle (default uf):" + allocators_help());
-    cmd->add_option("--seed", f->seed, "run seed")->default_val(1);
+    add_run_seed_option(cmd, f->seed);
     add_sim_flags(cmd, f->sim);
     cmd->callback([f, &global] {
       const SimSetup setup = make_setup(f->sim);

@@ -8,14 +8,18 @@ namespace dta::app {
 
 void add_sim_flags(CLI::App* cmd, SimFlags& f) {
   add_setting_flags(cmd, f.setup);
-  cmd->add_option("--max-cycles", f.setup.max_cycles, "cycles to simulate (default: the configuration's, else 10000)");
-  cmd->add_option("--endurance", f.setup.endurance,
-                  "E: every robot's travel budget (distance units; default: the configuration's, else 1500)");
-  cmd->add_option("--message-loss", f.setup.message_loss, "probability that one delivery is dropped, in [0, 1)");
-  cmd->add_flag("--private-transmissions", f.setup.private_transmissions,
-                "a task transmitted to a robot stays with it (default: it relays it)");
-  cmd->add_flag("--no-early-stop", f.setup.no_early_stop, "simulate every cycle to the horizon");
+  add_run_option_flags(cmd, f.setup);
   add_allocator_flags(cmd, f.allocator);
+}
+
+void add_run_option_flags(CLI::App* cmd, SimSetupFlags& setup) {
+  cmd->add_option("--max-cycles", setup.max_cycles, "cycles to simulate (default: the configuration's, else 10000)");
+  cmd->add_option("--endurance", setup.endurance,
+                  "E: every robot's travel budget (distance units; default: the configuration's, else 1500)");
+  cmd->add_option("--message-loss", setup.message_loss, "probability that one delivery is dropped, in [0, 1)");
+  cmd->add_flag("--private-transmissions", setup.private_transmissions,
+                "a task transmitted to a robot stays with it (default: it relays it)");
+  cmd->add_flag("--no-early-stop", setup.no_early_stop, "simulate every cycle to the horizon");
 }
 
 SimSetup make_setup(const SimFlags& f) {

@@ -137,6 +137,7 @@ GapStudySpec gap_spec_of(const GapFlags& a, std::ostream& err) {
   spec.bounds.lp = !a.no_lp;
   spec.allocators = split_names(a.allocators);
   spec.files = a.scenarios;
+  spec.run_seed = a.run_seed;
   spec.threads = a.threads;
   if (!a.family.empty()) {
     if (!a.scenarios.empty()) throw Error("gap: give scenario files or --family, not both");
@@ -178,7 +179,7 @@ GapStudy run_gap_study(const GapStudySpec& spec, const CapabilityData& data) {
     }
     for (const Task& t : s.tasks()) row.total += task_profit(study.profit, t.priority);
     row.bounds = compute_bounds(s, utility, bo);
-    const std::uint64_t run_seed = derive_seed(job.seed, {seed_streams::kGap});
+    const std::uint64_t run_seed = spec.run_seed ? *spec.run_seed : derive_seed(job.seed, {seed_streams::kGap});
     for (const AllocatorColumn& c : columns) {
       if (c.kind == AllocatorKind::Knapsack && c.oracle == OracleKind::Route &&
           !route_oracle_applies(s, bo.oracle.route)) {

@@ -63,10 +63,12 @@ struct GapFlags {
   std::string tasks = "1,2,5,10";
   std::string robots = "1,2,5";
   int count = 10;
-  std::uint64_t seed = 1;
+  std::uint64_t seed = 1;                 // the generated scenarios' base seed
+  std::optional<std::uint64_t> run_seed;  // every run's seed; unset: derived from its scenario's
   int threads = 0;
   std::string out;
   std::string allocators = "uf,rs,cnp,ks-firstfit,ks-exact,ks-route";
+  std::string format = "md";  // `dta gap`'s standard output: md, csv or json
   bool no_lp = false;
   OracleFlags model;
 };
@@ -79,6 +81,7 @@ struct GapStudySpec {
   BoundOptions bounds;                       // the bounds and the oracles of the ks- columns
   SimOptions sim;                            // the runs' setting; its utility also ranks the oracles' tasks
   Area area;                                 // of the files without `area<w,h>.`, and of the generated ones
+  std::optional<std::uint64_t> run_seed;     // every run's seed; unset: derived from each scenario's seed
   int threads = 0;                           // worker threads; 0: one per core
 };
 
@@ -91,8 +94,9 @@ struct AllocatorColumn {
 AllocatorColumn parse_column(const std::string& name);
 
 // Bounds and runs every scenario with every column, rows in scenario order whatever the
-// thread count; the runs of a scenario share the seed derive_seed(scenario seed,
-// {seed_streams::kGap}). Throws dta::Error on a bad spec or scenario.
+// thread count; the runs of a scenario share spec.run_seed if set, else the seed
+// derive_seed(scenario seed, {seed_streams::kGap}) (0 stands for a file's scenario seed).
+// Throws dta::Error on a bad spec or scenario.
 GapStudy run_gap_study(const GapStudySpec& spec, const CapabilityData& data);
 
 // the study the flags describe: its scenarios (the files, or a generated set), columns and

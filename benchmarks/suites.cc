@@ -1,5 +1,6 @@
 #include "benchmarks/suites.h"
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -251,9 +252,103 @@ const SuiteDef& find_suite(std::string_view name) {
   throw Error("unknown suite '" + std::string(name) + "'; the suites are " + names);
 }
 
+namespace {
+
+// a family of `preset` or of any suite by name, else the generator's family of that name
+SuiteFamily family_named(const SuiteDef& preset, const std::string& name) {
+  std::string key = name;
+  for (char& c : key) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  for (const SuiteFamily& f : preset.families) {
+    if (f.name == key) return f;
+  }
+  for (const SuiteDef& s : suites()) {
+    for (const SuiteFamily& f : s.families) {
+      if (f.name == key) return f;
+    }
+  }
+  const std::string_view suffix = "_central";
+  const bool central = key.size() > suffix.size() && key.ends_with(suffix);
+  const std::string mode = central ? key.substr(0, key.size() - suffix.size()) : key;
+  GeneratorFamily g;
+  try {
+    g = parse_capability_mode(mode, central);
+  } catch (const Error& e) {
+    throw Error("--family '" + name + "': neither a suite family (homogeneous, random, central, multi) nor a "
+                "generator family (" + e.what() + ")");
+  }
+  // a generator family the study names keeps the study's name
+  for (const SuiteDef& s : suites()) {
+    for (const SuiteFamily& f : s.families) {
+      if (f.generator == g) return f;
+    }
+  }
+  return {g.name(), g.name() + " (generated)", g};
+}
+
+}  // namespace
+
+SuiteDef choose_grid(const SuiteDef& preset, const SuiteGrid& grid) {
+  SuiteDef s = preset;
+  std::vector<std::string> changed;
+  if (!grid.families.empty()) {
+    s.families.clear();
+    for (const std::string& name : grid.families) {
+      SuiteFamily f = family_named(preset, name);
+      for (const SuiteFamily& had : s.families) {
+        if (had.name == f.name) throw Error("--family: '" + name + "' names the family " + f.name + " twice");
+      }
+      s.families.push_back(std::move(f));
+    }
+    std::vector<std::string> names;
+    for (const SuiteFamily& f : s.families) names.push_back(f.name);
+    changed.push_back("families " + join_names(names));
+  }
+  auto counts = [](const std::vector<int>& v) {
+    std::string out;
+    for (int n : v) out += (out.empty() ? "" : ",") + std::to_string(n);
+    return out;
+  };
+  if (!grid.task_counts.empty()) {
+    s.task_counts = grid.task_counts;
+    changed.push_back("tasks " + counts(grid.task_counts));
+  }
+  if (!grid.robot_counts.empty()) {
+    s.robot_counts = grid.robot_counts;
+    changed.push_back("robots " + counts(grid.robot_counts));
+  }
+  if (!grid.allocators.empty()) {
+    s.variants.clear();
+    std::vector<std::string> labels;
+    for (std::size_t i = 0; i < grid.allocators.size(); ++i) {
+      const AllocatorKind k = grid.allocators[i];
+      for (std::size_t j = 0; j < i; ++j) {
+        if (grid.allocators[j] == k) {
+          throw Error("--allocator: " + std::string(allocator_info(k).label) + " is named twice");
+        }
+      }
+      bool had = false;
+      for (const SuiteVariant& v : preset.variants) {
+        if (v.allocator != k) continue;
+        s.variants.push_back(v);
+        had = true;
+      }
+      if (!had) s.variants.push_back(plain(k));
+      labels.emplace_back(allocator_info(k).label);
+    }
+    changed.push_back("allocators " + join_names(labels));
+  }
+  if (!changed.empty()) {
+    std::string what;
+    for (const std::string& c : changed) what += (what.empty() ? "" : "; ") + c;
+    s.title += " (chosen grid: " + what + ")";
+    s.notes.push_back("The grid was chosen on the command line over the suite '" + preset.name + "': " + what + ".");
+  }
+  return s;
+}
+
 void SuiteRunOptions::validate() const {
   if (scenarios_per_set < 0) {
-    throw Error("--scenarios-per-set must be >= 1 (got " + std::to_string(scenarios_per_set) + ")");
+    throw Error("--count must be >= 1 (got " + std::to_string(scenarios_per_set) + ")");
   }
   sim.validate();
   if (!std::isfinite(area.width) || !std::isfinite(area.height) || area.width <= 0.0 || area.height <= 0.0) {

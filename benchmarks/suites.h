@@ -63,6 +63,23 @@ const std::vector<SuiteDef>& suites();
 // by name; throws dta::Error listing the suites
 const SuiteDef& find_suite(std::string_view name);
 
+// A grid chosen on the command line over a suite taken as its preset: each non-empty field
+// replaces the suite's (docs/model.md#scenario-generation).
+struct SuiteGrid {
+  // families by name: the suites' (homogeneous, random, central, multi) or the generator's
+  // (BOMB or another capability, ANY, MULTI, each with an optional _central suffix)
+  std::vector<std::string> families;
+  std::vector<int> task_counts;
+  std::vector<int> robot_counts;
+  // the allocators to run, in this order: the suite's variants of each allocator (all five
+  // weight sets of `weights` for uf), or the allocator as it is where the suite has none
+  std::vector<AllocatorKind> allocators;
+};
+
+// The preset with the grid's choices; throws dta::Error naming the bad family. The title and
+// the notes say what was changed, so a table never passes for the preset's.
+SuiteDef choose_grid(const SuiteDef& preset, const SuiteGrid& grid);
+
 struct SuiteRunOptions {
   int scenarios_per_set = 0;      // scenarios per set; 0: the suite's own number
   std::uint64_t seed = 1;         // base seed of the generated scenarios

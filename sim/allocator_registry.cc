@@ -67,7 +67,14 @@ std::string option_error(std::string_view field, const OptionValue& value, std::
 // ---------------------------------------------------------------------------------------------
 // the names of sim/allocator.h
 
-AllocatorKind parse_allocator(std::string_view name) { return find_allocator(name).kind; }
+AllocatorKind parse_allocator(std::string_view name) {
+  // the label of the result files ("UF") names it too, so a column can be passed back; the
+  // lists of valid names stay the names and aliases
+  for (const AllocatorInfo& a : allocators()) {
+    if (a.label == name) return a.kind;
+  }
+  return find_allocator(name).kind;
+}
 
 std::vector<AllocatorKind> parse_allocator_list(std::string_view list) {
   std::vector<AllocatorKind> out;

@@ -44,12 +44,16 @@ SimSetup read_sim_setup(const SimSetupFlags& f, std::ostream& err) {
     }
   }
   apply_sets(f.sets, f.normalize_weights, s.options);
-  if (f.max_cycles) s.options.max_cycles = *f.max_cycles;
-  if (f.endurance) s.options.endurance = *f.endurance;
-  if (f.message_loss) s.options.message_loss = *f.message_loss;
-  if (f.private_transmissions) s.options.transmitted_private = true;
-  if (f.no_early_stop) s.options.early_stop = false;
+  apply_run_flags(f, s.options);
   return s;
+}
+
+void apply_run_flags(const SimSetupFlags& f, SimOptions& options) {
+  if (f.max_cycles) options.max_cycles = *f.max_cycles;
+  if (f.endurance) options.endurance = *f.endurance;
+  if (f.message_loss) options.message_loss = *f.message_loss;
+  if (f.private_transmissions) options.transmitted_private = true;
+  if (f.no_early_stop) options.early_stop = false;
 }
 
 }  // namespace dta

@@ -49,4 +49,9 @@ SimSetup read_sim_setup(const SimSetupFlags& flags, std::ostream& err);
 // themselves (`dta bench`, `dta gap`); throws dta::Error naming the bad assignment.
 void apply_sets(const std::vector<std::string>& sets, bool normalize_weights, SimOptions& options);
 
+// The run options of the flags (horizon, endurance, message loss, private transmissions, early
+// stop), each given one replacing the option; the last step of read_sim_setup, and of `dta
+// bench` after its own configuration reading.
+void apply_run_flags(const SimSetupFlags& flags, SimOptions& options);
+
 }  // namespace dta

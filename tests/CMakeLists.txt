@@ -5,7 +5,7 @@ target_compile_definitions(dta_e2e_support PUBLIC DTA_BINARY="$<TARGET_FILE:dta>
 target_link_libraries(dta_e2e_support PUBLIC GTest::gtest PRIVATE dta_build_flags)
 
 dta_add_test(e2e_test
-  SOURCES e2e/scenario_cli_test.cc e2e/solve_cli_test.cc e2e/solve_lap_cli_test.cc e2e/bench_cli_test.cc e2e/run_cli_test.cc e2e/tune_cli_test.cc e2e/oracle_cli_test.cc e2e/bad_input_test.cc
+  SOURCES e2e/scenario_cli_test.cc e2e/solve_cli_test.cc e2e/solve_lap_cli_test.cc e2e/bench_cli_test.cc e2e/bench_grid_cli_test.cc e2e/run_cli_test.cc e2e/tune_cli_test.cc e2e/oracle_cli_test.cc e2e/bad_input_test.cc
           e2e/replay_cli_test.cc e2e/allocator_flags_cli_test.cc e2e/allocator_registry_cli_test.cc e2e/ids_cli_test.cc
           e2e/setting_cli_test.cc
   LIBS dta_e2e_support dta_model dta_solvers dta_sim nlohmann_json::nlohmann_json

@@ -520,7 +520,7 @@ std::vector<Command> commands(const std::string& dir) {
        dir + "/r.csv"},
       {{"verify"}, ""},
       {{"utility", "--scenario", verification("basic"), "--robot", "0", "--time", "3"}, ""},
-      {{"bench", "allocators", "--scenarios-per-set", "1", "--quiet", "--no-progress", "--out",
+      {{"bench", "allocators", "--count", "1", "--quiet", "--no-progress", "--out",
         dir + "/b"},
        dir + "/b"},
   };

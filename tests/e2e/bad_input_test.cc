@@ -59,7 +59,7 @@ std::string make_inputs() {
   write_file(d + "/kp.txt", "3 1\n10 4\n7 3\n5 2\n6\n");
   write_file(d + "/mkp.txt", "3 2\n10 4\n7 3\n5 2\n6 4\n");
   write_file(d + "/lap.txt", "2 2\n1 2\n3 4\n");
-  const auto bench = run_dta({"bench", "comparison", "--scenarios-per-set", "1", "--quiet", "--no-progress", "--out",
+  const auto bench = run_dta({"bench", "comparison", "--count", "1", "--quiet", "--no-progress", "--out",
                               d + "/bench"});
   if (bench.exit_code != 0) ADD_FAILURE() << "bench for the plot cases failed: " << bench.err;
   return d;
@@ -132,16 +132,16 @@ std::vector<Case> cases() {
                                     "--out", "/dev/full"});
   add("bench unknown flag", {"bench", "comparison", "--bogus"});
   add("bench unknown suite", {"bench", "nope", "--out", out}, out);
-  add("bench scenarios-per-set zero", {"bench", "comparison", "--scenarios-per-set", "0", "--out", out}, out);
+  add("bench scenarios-per-set zero", {"bench", "comparison", "--count", "0", "--out", out}, out);
   add("bench threads negative", {"bench", "comparison", "--threads", "-1", "--out", out}, out);
   add("bench shard out of range", {"bench", "comparison", "--shard", "5/4", "--out", out}, out);
   add("bench scenarios missing", {"bench", "comparison", "--scenarios", "{I}/none", "--out", out}, out);
   add("bench scenarios a file", {"bench", "comparison", "--scenarios", good, "--out", out}, out);
   add("bench scenarios without manifest", {"bench", "comparison", "--scenarios", folder, "--out", out}, out);
-  file_cases("bench --config", {"bench", "comparison", "--scenarios-per-set", "1", "--out", out, "--config"}, {}, out, true);
-  add("bench out under a file", {"bench", "comparison", "--scenarios-per-set", "1", "--quiet", "--no-progress",
+  file_cases("bench --config", {"bench", "comparison", "--count", "1", "--out", out, "--config"}, {}, out, true);
+  add("bench out under a file", {"bench", "comparison", "--count", "1", "--quiet", "--no-progress",
                                  "--out", nested});
-  add("bench out on a device", {"bench", "comparison", "--scenarios-per-set", "1", "--quiet", "--no-progress",
+  add("bench out on a device", {"bench", "comparison", "--count", "1", "--quiet", "--no-progress",
                                 "--out", "/dev/full"});
   add("merge unknown flag", {"merge", folder, "--out", out, "--bogus"});
   add("merge missing folder", {"merge", "{I}/none", "--out", out}, out);
@@ -220,11 +220,13 @@ std::vector<Case> cases() {
   add("plot out under a file", {"plot", results, "--out", nested});
 
   // negative seeds: CLI11 alone reads -1 into an unsigned seed as 2^64 - 1
-  add("run seed negative", {"run", good, "--seed", "-1", "--out", out + ".csv"}, out + ".csv");
-  add("utility seed negative", {"utility", "--scenario", good, "--robot", "0", "--time", "1", "--seed", "-1"});
+  add("run seed negative", {"run", good, "--run-seed", "-1", "--out", out + ".csv"}, out + ".csv");
+  add("utility seed negative", {"utility", "--scenario", good, "--robot", "0", "--time", "1", "--run-seed", "-1"});
   add("generate seed negative", {"generate", "--family", "ANY", "--seed", "-1", "--out", out}, out);
   add("bench seed negative", {"bench", "comparison", "--seed", "-1", "--out", out}, out);
   add("gap seed negative", {"gap", "--family", "ANY", "--seed", "-1", "--no-lp", "--out", out}, out);
+  add("gap run-seed negative", {"gap", "--family", "ANY", "--run-seed", "-1", "--no-lp", "--out", out}, out);
+  add("hardness online run-seed negative", {"hardness", "online", "--run-seed", "-2", "--no-lp", "--out", out}, out);
   add("hardness reduce seed negative", {"hardness", "reduce", "--seed", "-3", "--out", out}, out);
   add("hardness growth seed negative", {"hardness", "growth", "--seed", "-1", "--out", out}, out);
   add("hardness online seed negative", {"hardness", "online", "--seed", " -1", "--no-lp", "--out", out}, out);
@@ -233,7 +235,7 @@ std::vector<Case> cases() {
   add("eval run-seed negative", {"eval", "--run-seed", "-1"});
   add("instance generate seed negative", {"instance", "generate", "--problem", "kp", "--seed", "-1", "--out", out + ".kp"},
       out + ".kp");
-  add("replay seed negative", {"replay", good, "--seed", "-1", "--out", out + ".html"}, out + ".html");
+  add("replay seed negative", {"replay", good, "--run-seed", "-1", "--out", out + ".html"}, out + ".html");
 
   // the global option and the root
   add("root unknown subcommand", {"nope"});

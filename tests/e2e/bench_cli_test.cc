@@ -78,7 +78,7 @@ TEST(GenerateCli, BadInputIsAClearError) {
 // the study's comparison, reduced to 2 scenarios per set: 4 families x 7 x 4 sets x 2 x 4 allocators
 TEST(BenchCli, ComparisonReducedWritesEveryOutput) {
   const std::string out = temp_dir() + "/cmp";
-  CommandResult r = run_dta({"bench", "comparison", "--scenarios-per-set", "2", "--threads", "2", "--out", out});
+  CommandResult r = run_dta({"bench", "comparison", "--count", "2", "--threads", "2", "--out", out});
   ASSERT_EQ(0, r.exit_code) << r.err;
   const std::size_t runs = 4u * 7 * 4 * 2 * 4;
   EXPECT_EQ(runs + 1, lines(read_file(out + "/runs.csv")));
@@ -98,7 +98,7 @@ TEST(BenchCli, ComparisonReducedWritesEveryOutput) {
   EXPECT_NE(r.out.find("runs/s"), std::string::npos);
   // the same command again resumes: nothing left to run, same bytes
   const std::string before = read_file(out + "/runs.csv");
-  r = run_dta({"bench", "comparison", "--scenarios-per-set", "2", "--threads", "1", "--out", out, "--quiet"});
+  r = run_dta({"bench", "comparison", "--count", "2", "--threads", "1", "--out", out, "--quiet"});
   ASSERT_EQ(0, r.exit_code) << r.err;
   EXPECT_NE(r.out.find("896 runs (0 run now, 896 resumed)"), std::string::npos) << r.out;
   EXPECT_EQ(before, read_file(out + "/runs.csv"));
@@ -106,14 +106,14 @@ TEST(BenchCli, ComparisonReducedWritesEveryOutput) {
 
 TEST(BenchCli, OneAndTwoThreadsGiveTheSameBytes) {
   const std::string a = temp_dir() + "/t1", b = temp_dir() + "/t2";
-  ASSERT_EQ(0, run_dta({"bench", "weights", "--scenarios-per-set", "1", "--threads", "1", "--out", a, "--quiet"}).exit_code);
-  ASSERT_EQ(0, run_dta({"bench", "weights", "--scenarios-per-set", "1", "--threads", "2", "--out", b, "--quiet"}).exit_code);
+  ASSERT_EQ(0, run_dta({"bench", "weights", "--count", "1", "--threads", "1", "--out", a, "--quiet"}).exit_code);
+  ASSERT_EQ(0, run_dta({"bench", "weights", "--count", "1", "--threads", "2", "--out", b, "--quiet"}).exit_code);
   expect_same_outputs(a, b);
 }
 
 TEST(BenchCli, ShardsMergedEqualOneProcess) {
   const std::string root = temp_dir();
-  const std::vector<std::string> common = {"bench", "knapsack", "--scenarios-per-set", "2", "--quiet"};
+  const std::vector<std::string> common = {"bench", "knapsack", "--count", "2", "--quiet"};
   auto with = [&](std::vector<std::string> extra) {
     std::vector<std::string> args = common;
     args.insert(args.end(), extra.begin(), extra.end());
@@ -138,7 +138,7 @@ TEST(BenchCli, ScenariosFromAFolderGiveTheRunsOfGeneration) {
   const std::string root = temp_dir();
   ASSERT_EQ(0, run_dta({"generate", "--family", "BOMB", "--count", "1", "--out", root + "/scen"}).exit_code);
   ASSERT_EQ(0, run_dta({"bench", "knapsack", "--scenarios", root + "/scen", "--out", root + "/files", "--quiet"}).exit_code);
-  ASSERT_EQ(0, run_dta({"bench", "knapsack", "--scenarios-per-set", "1", "--out", root + "/gen", "--quiet"}).exit_code);
+  ASSERT_EQ(0, run_dta({"bench", "knapsack", "--count", "1", "--out", root + "/gen", "--quiet"}).exit_code);
   // the same scenarios (same seeds, same family) read back from text give the same rows
   EXPECT_EQ(read_file(root + "/gen/runs.csv"), read_file(root + "/files/runs.csv"));
   // a manifest whose counts are not the file's is refused, naming the file
@@ -156,11 +156,11 @@ TEST(BenchCli, ScenariosFromAFolderGiveTheRunsOfGeneration) {
 
 TEST(BenchCli, TheDefaultConfigGivesTheDefaultRuns) {
   const std::string root = temp_dir();
-  CommandResult r = run_dta({"bench", "knapsack", "--scenarios-per-set", "1", "--config",
+  CommandResult r = run_dta({"bench", "knapsack", "--count", "1", "--config",
                              std::string(DTA_DATA_DIR) + "/configs/default.cfg", "--out", root + "/cfg", "--quiet"});
   ASSERT_EQ(0, r.exit_code) << r.err;
   EXPECT_NE(r.err.find("MobileRobotType is ignored"), std::string::npos) << r.err;
-  ASSERT_EQ(0, run_dta({"bench", "knapsack", "--scenarios-per-set", "1", "--out", root + "/plain", "--quiet"}).exit_code);
+  ASSERT_EQ(0, run_dta({"bench", "knapsack", "--count", "1", "--out", root + "/plain", "--quiet"}).exit_code);
   EXPECT_EQ(read_file(root + "/plain/runs.csv"), read_file(root + "/cfg/runs.csv"));
   // the configuration is part of the study's identity
   EXPECT_NE(read_file(root + "/cfg/bench.json").find("default.cfg"), std::string::npos);
@@ -168,7 +168,7 @@ TEST(BenchCli, TheDefaultConfigGivesTheDefaultRuns) {
 
 TEST(BenchCli, ProximitySuiteNotesIdenticalSettings) {
   const std::string out = temp_dir() + "/prox";
-  CommandResult r = run_dta({"bench", "proximity", "--scenarios-per-set", "1", "--out", out, "--quiet"});
+  CommandResult r = run_dta({"bench", "proximity", "--count", "1", "--out", out, "--quiet"});
   ASSERT_EQ(0, r.exit_code) << r.err;
   const std::string md = read_file(out + "/tables.md");
   EXPECT_NE(md.find("## Notes"), std::string::npos);
@@ -187,8 +187,8 @@ TEST(BenchCli, BadInputIsAClearError) {
   EXPECT_NE(r.err.find("shard"), std::string::npos) << r.err;
   // a folder holding another study's runs is refused, not mixed
   const std::string out = temp_dir() + "/x";
-  ASSERT_EQ(0, run_dta({"bench", "knapsack", "--scenarios-per-set", "1", "--out", out, "--quiet"}).exit_code);
-  r = run_dta({"bench", "knapsack", "--scenarios-per-set", "1", "--seed", "2", "--out", out, "--quiet"});
+  ASSERT_EQ(0, run_dta({"bench", "knapsack", "--count", "1", "--out", out, "--quiet"}).exit_code);
+  r = run_dta({"bench", "knapsack", "--count", "1", "--seed", "2", "--out", out, "--quiet"});
   EXPECT_EQ(1, r.exit_code);
   EXPECT_NE(r.err.find("another study"), std::string::npos) << r.err;
 }

@@ -54,7 +54,7 @@ done
 first=""
 for threads in 1 2; do
   rm -rf "$work/bench"
-  run_cmd bench "$dta" bench comparison --scenarios-per-set 1 --seed 3 --quiet --no-progress --threads "$threads" \
+  run_cmd bench "$dta" bench comparison --count 1 --seed 3 --quiet --no-progress --threads "$threads" \
     --out "$work/bench" || { fail "dta bench failed"; exit 1; }
   h=$(hash_of "$work/bench/runs.csv" "$work/bench/aggregates.json" "$work/bench/tables.md")
   if [ -z "$first" ]; then first="$h"; elif [ "$h" != "$first" ]; then

@@ -38,7 +38,7 @@ status=0
 export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}verify_asan_link_order=0"
 
 bench_finals="runs.csv aggregates.json tables.md bench.json"
-bench_args=(bench comparison --scenarios-per-set 1 --seed 3 --quiet --no-progress)
+bench_args=(bench comparison --count 1 --seed 3 --quiet --no-progress)
 tune_finals="result.json report.md"
 tune_args=(tune --family ANY --tasks 10,25 --robots 2,5 --budget 24 --train 6 --validation 8 --test 60
   --candidates 2 --bootstrap 200 --seed 5)
