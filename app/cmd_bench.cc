@@ -28,12 +28,14 @@ namespace {
 struct GenerateArgs {
   GenerateFlags flags;
   std::string out = ".";
+  bool quiet = false;  // no "wrote ..." line
 };
 
 void run_generate(const GenerateArgs& a, const GlobalOptions& global) {
   const GeneratorOptions o = generator_options_of(a.flags);
   const CapabilityData data = load_data(global);
   const auto entries = generate_to_directory(o, data, a.out);
+  if (a.quiet) return;
   std::cout << "wrote " << entries.size() << " scenarios (" << o.family.name() << ", seed " << o.seed
             << ") and manifest.csv to " << a.out << "\n";
 }
@@ -152,6 +154,7 @@ void add_bench_commands(CLI::App& root, const GlobalOptions& global) {
   gen->add_option("--seed", gen_args->flags.seed, "base seed")->default_val(1);
   gen->add_option("--area", gen_args->flags.area, "area WIDTHxHEIGHT (default 800x600)");
   gen->add_option("--out", gen_args->out, "output folder (default: the current folder)");
+  gen->add_flag("--quiet", gen_args->quiet, "print nothing (errors aside)");
   gen->callback([gen_args, &global] { run_generate(*gen_args, global); });
 
   // bench

@@ -1,6 +1,7 @@
 // `dta replay SCENARIO --allocator uf[,cnp...]`: a self-contained HTML page animating the runs.
 #include <iostream>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,7 @@
 #include "model/scenario.h"
 #include "plots/replay.h"
 #include "sim/allocator.h"
+#include "sim/allocator_registry.h"
 #include "sim/run.h"
 
 namespace dta::app {
@@ -26,11 +28,13 @@ struct ReplayArgs {
   std::string allocators;
   std::string out = "run.html";
   std::uint64_t seed = 1;
+  bool quiet = false;  // no "replay: ..." line, no notes
   SimFlags sim;
 };
 
 void run_replay(const ReplayArgs& a, const GlobalOptions& global) {
-  const SimSetup setup = make_setup(a.sim);
+  std::ostringstream dropped;  // --quiet: no notes
+  const SimSetup setup = make_setup(a.sim, a.quiet ? static_cast<std::ostream&>(dropped) : std::cerr);
   check_distinct_files(scenario_inputs({a.scenario}, a.sim.setup), {{"--out", a.out}});
   const CapabilityData data = load_data(global);
   const Scenario scenario = read_scenario_file(a.scenario, setup.area);
@@ -43,9 +47,10 @@ void run_replay(const ReplayArgs& a, const GlobalOptions& global) {
   for (AllocatorKind kind : kinds) {
     TraceCollector trace;
     const RunResult result = run(scenario, data, kind, setup.options, a.seed, &trace);
-    runs.push_back({std::string(to_string(kind)), std::move(trace.events), result.metrics, trace.messages.groups()});
+    runs.push_back({std::string(allocator_info(kind).label), std::move(trace.events), result.metrics, trace.messages.groups()});
   }
   write_file_atomically(a.out, replay_html(scenario, runs, setup.options.endurance), false);
+  if (a.quiet) return;
   std::cout << "replay: " << runs.size() << " run(s) of " << scenario.robots().size() << " robots and "
             << scenario.tasks().size() << " tasks in " << a.out << "\n";
 }
@@ -61,6 +66,7 @@ void add_replay_commands(CLI::App& root, const GlobalOptions& global) {
                       allocators_help());
   cmd->add_option("--out", args->out, "the HTML file")->default_val("run.html");
   add_run_seed_option(cmd, args->seed);
+  cmd->add_flag("--quiet", args->quiet, "print nothing (errors aside)");
   add_sim_flags(cmd, args->sim);
   cmd->callback([args, &global] { run_replay(*args, global); });
 }

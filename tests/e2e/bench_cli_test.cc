@@ -32,8 +32,10 @@ TEST(GenerateCli, PositionalAndFlagFormsWriteTheSameFiles) {
   CommandResult r1 = run_dta({"generate", "1,2,5", "1,2", "BOMB", "0", "--count", "3", "--out", a});
   ASSERT_EQ(0, r1.exit_code) << r1.err;
   EXPECT_NE(r1.out.find("wrote 18 scenarios"), std::string::npos) << r1.out;
-  CommandResult r2 = run_dta({"generate", "--tasks", "1,2,5", "--robots", "1,2", "--family", "BOMB", "--count", "3", "--out", b});
+  CommandResult r2 = run_dta(
+      {"generate", "--tasks", "1,2,5", "--robots", "1,2", "--family", "BOMB", "--count", "3", "--out", b, "--quiet"});
   ASSERT_EQ(0, r2.exit_code) << r2.err;
+  EXPECT_EQ("", r2.out + r2.err);  // --quiet: the files, nothing printed
   auto fa = folder(a), fb = folder(b);
   EXPECT_EQ(fa, fb);
   ASSERT_EQ(3u * 2 * 3 + 1, fa.size());

@@ -16,6 +16,7 @@
 #include "model/generator.h"
 #include "model/scenario.h"
 #include "sim/allocator.h"
+#include "sim/allocator_registry.h"
 #include "sim/run.h"
 #include "sim/stats.h"
 #include "plots/test_images.h"
@@ -66,6 +67,11 @@ TEST(ReplayCli, WritesASelfContainedPageWithTheScenarioAndBothRuns) {
   const auto r = run_dta({"replay", scenario, "--allocator", "uf,cnp", "--out", out});
   ASSERT_EQ(0, r.exit_code) << r.err;
   EXPECT_TRUE(has(r.out, "replay: 2 run(s) of 10 robots and 50 tasks in " + out)) << r.out;
+  // --quiet writes the same page and prints nothing
+  const auto q = run_dta({"replay", scenario, "--allocator", "uf,cnp", "--out", dir + "/quiet.html", "--quiet"});
+  ASSERT_EQ(0, q.exit_code) << q;
+  EXPECT_EQ("", q.out + q.err);
+  EXPECT_EQ(read_file(out), read_file(dir + "/quiet.html"));
   const std::string html = read_file(out);
   EXPECT_EQ(0u, html.find("<!DOCTYPE html>"));
 
@@ -85,7 +91,7 @@ TEST(ReplayCli, WritesASelfContainedPageWithTheScenarioAndBothRuns) {
   const AllocatorKind kinds[] = {AllocatorKind::Utility, AllocatorKind::ContractNet};
   for (std::size_t k = 0; k < 2; ++k) {
     const nlohmann::json& run_data = d.at("runs")[k];
-    EXPECT_EQ(std::string(to_string(kinds[k])), run_data.at("name").get<std::string>());
+    EXPECT_EQ(std::string(allocator_info(kinds[k]).label), run_data.at("name").get<std::string>());
     // the same run as the library's (seed 1, the default options)
     const RunResult lib = run(s, data(), kinds[k], SimOptions{}, 1);
     EXPECT_EQ(lib.metrics.messages, run_data.at("messages").get<std::int64_t>());
@@ -116,7 +122,7 @@ TEST(ReplayCli, AVerificationScenarioWithTheDefaultAllocator) {
   EXPECT_EQ(s.robots().size(), d.at("robots").size());
   EXPECT_EQ(s.tasks().size(), d.at("tasks").size());
   ASSERT_EQ(1u, d.at("runs").size());
-  EXPECT_EQ("uf", d.at("runs")[0].at("name").get<std::string>());
+  EXPECT_EQ("UF", d.at("runs")[0].at("name").get<std::string>());
 }
 
 TEST(ReplayCli, BadInputsFailWithAMessageAndWriteNothing) {
