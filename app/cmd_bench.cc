@@ -18,6 +18,8 @@
 #include "sim/sim_setup.h"
 #include "benchmarks/bench_results.h"
 #include "benchmarks/harness.h"
+#include "benchmarks/reproduction.h"
+#include "model/file_io.h"
 #include "sim/parallel.h"
 
 namespace dta::app {
@@ -123,6 +125,26 @@ void run_bench_command(const BenchArgs& a, const GlobalOptions& global) {
   }
 }
 
+// `dta reproduce`: the suites behind the study's tables, then the report beside its numbers
+struct ReproduceArgs {
+  ReproductionSpec spec;
+  std::string study;  // the study's numbers (default: DATA_DIR/study/results.json)
+  bool no_progress = false;
+  bool quiet = false;
+};
+
+void run_reproduce(ReproduceArgs a, const GlobalOptions& global) {
+  a.spec.progress = !a.no_progress && !a.quiet;
+  const std::string study_file = a.study.empty() ? data_dir(global) + "/study/results.json" : a.study;
+  std::string command = "dta reproduce";
+  if (a.spec.scenarios_per_set > 0) command += " --count " + std::to_string(a.spec.scenarios_per_set);
+  if (a.spec.seed != 1) command += " --seed " + std::to_string(a.spec.seed);
+  const std::string md = run_reproduction(a.spec, load_data(global), read_file_text(study_file), study_file, command);
+  if (!a.quiet) std::cout << md;
+  std::cout << "reproduce: report in " << a.spec.out_dir << "/reproduction.md, runs in " << a.spec.out_dir
+            << "/{comparison,knapsack,weights,proximity}\n";
+}
+
 void run_merge(const std::vector<std::string>& dirs, const std::string& out, bool quiet) {
   const BenchOutputs merged = merge_results(dirs);
   make_output_folder(out);
@@ -194,6 +216,22 @@ void add_bench_commands(CLI::App& root, const GlobalOptions& global) {
   bench->add_flag("--plots", bench_args->plots, "draw the study's charts into OUT/plots at the end (gnuplot; see `dta plot`)");
   add_allocator_flags(bench, bench_args->allocator);
   bench->callback([bench_args, &global] { run_bench_command(*bench_args, global); });
+
+  // reproduce
+  auto rep = std::make_shared<ReproduceArgs>();
+  CLI::App* repro = root.add_subcommand(
+      "reproduce", "run the suites behind the source study's tables and write its numbers beside ours (docs/reproduction.md)");
+  repro->add_option("--count", rep->spec.scenarios_per_set, "scenarios per (tasks, robots) set (default: the suites', 50)")
+      ->check(CLI::Range(1, 999999));
+  repro->add_option("--seed", rep->spec.seed, "base seed of the generated scenarios")->default_val(1);
+  repro->add_option("--threads", rep->spec.threads, "worker threads (default: one per core)")->check(CLI::Range(0, 4096));
+  repro->add_option("--out", rep->spec.out_dir, "output folder: OUT/SUITE per suite and OUT/reproduction.md; rerun to resume")
+      ->default_val("reproduction");
+  repro->add_option("--study", rep->study, "the study's numbers (default: DATA_DIR/study/results.json)")
+      ->check(CLI::ExistingFile);
+  repro->add_flag("--no-progress", rep->no_progress, "no progress line, even on a terminal");
+  repro->add_flag("--quiet", rep->quiet, "print only the final line, not the report");
+  repro->callback([rep, &global] { run_reproduce(*rep, global); });
 
   // merge
   auto merge_dirs = std::make_shared<std::vector<std::string>>();

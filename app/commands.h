@@ -15,7 +15,7 @@ struct GlobalOptions {
 void add_scenario_commands(CLI::App& root, const GlobalOptions& global);
 // `dta solve kp|mkp FILE` and `dta instance generate` (cmd_solve.cc)
 void add_solve_commands(CLI::App& root, const GlobalOptions& global);
-// generate, bench, merge (app/cmd_bench.cc)
+// generate, bench, reproduce, merge (app/cmd_bench.cc)
 void add_bench_commands(CLI::App& root, const GlobalOptions& global);
 
 // run, verify, utility (app/cmd_run.cc)

@@ -9,6 +9,7 @@ add_library(dta_benchmarks
   hardness_runner.cc
   run_batch.cc
   result_schema.cc
+  reproduction.cc
 )
 target_include_directories(dta_benchmarks PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dta_benchmarks PUBLIC dta_sim PRIVATE nlohmann_json::nlohmann_json dta_build_flags)
@@ -20,7 +21,7 @@ if(DTA_BUILD_BENCHMARKS)
 endif()
 
 if(DTA_BUILD_TESTS)
-  dta_add_test(benchmarks_test SOURCES suites_test.cc LIBS dta_benchmarks nlohmann_json::nlohmann_json)
+  dta_add_test(benchmarks_test SOURCES suites_test.cc reproduction_test.cc LIBS dta_benchmarks nlohmann_json::nlohmann_json)
   dta_add_test(harness_test SOURCES harness_test.cc LIBS dta_benchmarks nlohmann_json::nlohmann_json
     LABELS threaded)  # the harness on 2 threads
 endif()

@@ -207,5 +207,40 @@ TEST(BenchCli, BadInputIsAClearError) {
   EXPECT_NE(r.err.find("another study"), std::string::npos) << r.err;
 }
 
+TEST(ReproduceCli, WritesTheReportBesideTheStudyAndResumes) {
+  const std::string out = temp_dir() + "/repro";
+  CommandResult r = run_dta({"reproduce", "--count", "1", "--threads", "2", "--no-progress", "--out", out});
+  ASSERT_EQ(0, r.exit_code) << r;
+  const std::string md = read_file(out + "/reproduction.md");
+  EXPECT_EQ(0u, r.out.find(md)) << r;  // the report, then the final line
+  EXPECT_NE(r.out.find("reproduce: report in " + out + "/reproduction.md"), std::string::npos) << r;
+  EXPECT_NE(md.find("Reproduce with `dta reproduce --count 1`"), std::string::npos);
+  for (const char* table : {"5.1", "5.2", "5.3", "5.4", "5.5", "5.6", "5.7"}) {
+    EXPECT_NE(md.find(std::string("## Table ") + table + ": "), std::string::npos) << table;
+  }
+  // the study's UF reactivity of Table 5.4 beside ours
+  EXPECT_NE(md.find("| UF | reactivity (cycles) | 259.1 | "), std::string::npos);
+  // nine findings, each with a verdict
+  std::size_t verdicts = 0;
+  for (const char* v : {"| reproduced |", "| not reproduced |", "| partly ("}) {
+    for (std::size_t at = md.find(v); at != std::string::npos; at = md.find(v, at + 1)) ++verdicts;
+  }
+  EXPECT_EQ(9u, verdicts) << md.substr(0, 3000);
+  for (const char* suite : {"comparison", "knapsack", "weights", "proximity"}) {
+    EXPECT_FALSE(read_file(out + "/" + suite + "/aggregates.json").empty()) << suite;
+  }
+  // the same command resumes every suite and writes the same report
+  r = run_dta({"reproduce", "--count", "1", "--threads", "1", "--no-progress", "--out", out, "--quiet"});
+  ASSERT_EQ(0, r.exit_code) << r;
+  EXPECT_EQ(0u, r.out.find("reproduce: report in ")) << r;
+  EXPECT_EQ(md, read_file(out + "/reproduction.md"));
+  // a malformed file of the study's numbers is named, before any run
+  write_file(out + "-bad.json", "{\"tables\": 1}");
+  r = run_dta({"reproduce", "--count", "1", "--study", out + "-bad.json", "--out", out + "-none"});
+  EXPECT_EQ(1, r.exit_code) << r;
+  EXPECT_NE(r.err.find(out + "-bad.json: "), std::string::npos) << r;
+  EXPECT_FALSE(fs::exists(out + "-none"));
+}
+
 }  // namespace
 }  // namespace dta::testing

@@ -1,0 +1,333 @@
+#include "benchmarks/reproduction.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <vector>
+
+#include "benchmarks/harness.h"
+#include "benchmarks/suites.h"
+#include "model/error.h"
+#include "model/file_io.h"
+
+namespace dta {
+
+namespace {
+
+using json = nlohmann::json;
+
+// one aggregate: a metric's mean over runs and its 95% interval (none with fewer than two runs)
+struct Cell {
+  double mean = 0.0;
+  std::optional<double> low, high;
+  long count = 0;
+};
+
+// the aggregates.json of one suite, looked up by family ("" = every family pooled), variant
+// and metric
+class SuiteAggregates {
+ public:
+  SuiteAggregates(std::string suite, const std::string& text) : suite_(std::move(suite)) {
+    try {
+      doc_ = json::parse(text);
+      if (!doc_.is_object() || !doc_.contains("families") || !doc_.contains("overall")) {
+        throw Error("no families or overall aggregates");
+      }
+    } catch (const json::exception& e) {
+      throw Error(where() + ": " + e.what());
+    } catch (const Error& e) {
+      throw Error(where() + ": " + e.what());
+    }
+  }
+
+  Cell cell(const std::string& family, const std::string& variant, const std::string& metric) const {
+    const json& list = family.empty() ? doc_.at("overall") : doc_.at("families");
+    for (const json& entry : list) {
+      if (entry.value("variant", "") != variant) continue;
+      if (!family.empty() && entry.value("family", "") != family) continue;
+      const json* m = entry.contains("metrics") ? &entry.at("metrics") : nullptr;
+      if (m == nullptr || !m->contains(metric)) break;
+      const json& c = m->at(metric);
+      if (!c.contains("mean") || !c.at("mean").is_number()) {
+        throw Error(where() + ": " + describe(family, variant) + ": " + metric + " has no mean (no run defines it)");
+      }
+      Cell out;
+      out.mean = c.at("mean").get<double>();
+      if (c.contains("ci95_low") && c.at("ci95_low").is_number()) out.low = c.at("ci95_low").get<double>();
+      if (c.contains("ci95_high") && c.at("ci95_high").is_number()) out.high = c.at("ci95_high").get<double>();
+      out.count = c.value("count", 0L);
+      return out;
+    }
+    throw Error(where() + ": no " + metric + " of " + describe(family, variant));
+  }
+  double mean(const std::string& family, const std::string& variant, const std::string& metric) const {
+    return cell(family, variant, metric).mean;
+  }
+
+ private:
+  std::string where() const { return suite_ + "/aggregates.json"; }
+  static std::string describe(const std::string& family, const std::string& variant) {
+    return "variant '" + variant + "'" + (family.empty() ? " (all families)" : " in family '" + family + "'");
+  }
+  std::string suite_;
+  json doc_;
+};
+
+struct MetricFormat {
+  const char* name;
+  const char* label;
+  int decimals;
+};
+const MetricFormat kMetrics[] = {
+    {"reactivity", "reactivity (cycles)", 1},
+    {"pct_complete", "% tasks complete", 2},
+    {"distance_per_task", "distance per completed task", 2},
+    {"messages", "communications", 0},
+    {"fairness", "fairness", 3},
+};
+const MetricFormat& metric_format(const std::string& name) {
+  for (const MetricFormat& m : kMetrics) {
+    if (name == m.name) return m;
+  }
+  throw Error("unknown metric '" + name + "'");
+}
+
+std::string fixed(double v, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+// a table of the study beside ours
+struct StudyTable {
+  std::string id, title, suite, family;
+  std::vector<std::string> metrics;
+  std::vector<std::pair<std::string, std::vector<double>>> rows;  // variant, one value per metric
+};
+
+std::vector<StudyTable> read_study(const std::string& text, const std::string& where, std::string& source) {
+  std::vector<StudyTable> out;
+  try {
+    const json doc = json::parse(text);
+    source = doc.at("source").get<std::string>();
+    for (const json& t : doc.at("tables")) {
+      StudyTable s;
+      s.id = t.at("id").get<std::string>();
+      s.title = t.at("title").get<std::string>();
+      s.suite = t.at("suite").get<std::string>();
+      s.family = t.at("family").get<std::string>();
+      s.metrics = t.at("metrics").get<std::vector<std::string>>();
+      for (const std::string& m : s.metrics) metric_format(m);
+      for (const json& r : t.at("rows")) {
+        std::vector<double> values = r.at("values").get<std::vector<double>>();
+        if (values.size() != s.metrics.size()) {
+          throw Error("table " + s.id + ": " + std::to_string(values.size()) + " values for " +
+                      std::to_string(s.metrics.size()) + " metrics");
+        }
+        s.rows.emplace_back(r.at("variant").get<std::string>(), std::move(values));
+      }
+      out.push_back(std::move(s));
+    }
+  } catch (const json::exception& e) {
+    throw Error(where + ": " + e.what());
+  } catch (const Error& e) {
+    throw Error(where + ": " + e.what());
+  }
+  return out;
+}
+
+std::string table_markdown(const StudyTable& t, const SuiteAggregates& ours) {
+  std::string md = "## Table " + t.id + ": " + t.title + "\n\n";
+  md += "Ours: `dta bench " + t.suite + "`, " + (t.family.empty() ? "every family pooled" : "family " + t.family) + ".\n\n";
+  md += "| allocator | metric | study | ours | our 95% CI | ours - study | study in our CI |\n";
+  md += "|---|---|---:|---:|---|---:|---|\n";
+  for (const auto& [variant, values] : t.rows) {
+    for (std::size_t m = 0; m < t.metrics.size(); ++m) {
+      const MetricFormat& f = metric_format(t.metrics[m]);
+      const Cell c = ours.cell(t.family, variant, f.name);
+      const int d = f.decimals;
+      const std::string ci = c.low && c.high ? fixed(*c.low, d) + " .. " + fixed(*c.high, d) : "(one run)";
+      const bool inside = c.low && c.high && *c.low <= values[m] && values[m] <= *c.high;
+      md += "| " + variant + " | " + f.label + " | " + fixed(values[m], d) + " | " + fixed(c.mean, d) + " | " + ci +
+            " | " + fixed(c.mean - values[m], d) + " | " + (inside ? "yes" : "no") + " |\n";
+    }
+  }
+  return md + "\n";
+}
+
+// a finding checked in each of some families
+struct Finding {
+  std::string text;                                   // the study's claim
+  std::vector<std::string> families;                  // where it is checked ("" = once, pooled)
+  std::function<bool(const std::string&, std::string&)> holds;  // in one family; writes the evidence
+};
+
+std::string verdict_line(const Finding& f) {
+  std::vector<std::string> yes, evidence;
+  for (const std::string& fam : f.families) {
+    std::string e;
+    if (f.holds(fam, e)) yes.push_back(fam.empty() ? "pooled" : fam);
+    evidence.push_back((fam.empty() ? "" : fam + ": ") + e);
+  }
+  std::string verdict;
+  if (yes.size() == f.families.size()) {
+    verdict = "reproduced";
+  } else if (yes.empty()) {
+    verdict = "not reproduced";
+  } else {
+    verdict = "partly (" + std::to_string(yes.size()) + " of " + std::to_string(f.families.size()) + ": ";
+    for (std::size_t i = 0; i < yes.size(); ++i) verdict += (i ? ", " : "") + yes[i];
+    verdict += ")";
+  }
+  std::string ev;
+  for (std::size_t i = 0; i < evidence.size(); ++i) ev += (i ? "; " : "") + evidence[i];
+  return "| " + f.text + " | " + verdict + " | " + ev + " |\n";
+}
+
+std::string findings_markdown(const std::map<std::string, SuiteAggregates>& s) {
+  const SuiteAggregates& cmp = s.at("comparison");
+  const SuiteAggregates& ks = s.at("knapsack");
+  const SuiteAggregates& w = s.at("weights");
+  const SuiteAggregates& prox = s.at("proximity");
+  const std::vector<std::string> four = {"homogeneous", "random", "central", "multi"};
+  auto v = [](double x, int d) { return fixed(x, d); };
+  std::vector<Finding> fs;
+
+  auto ordered = [&](const std::string& metric, int d) {
+    return [&cmp, metric, d, v](const std::string& fam, std::string& e) {
+      const double uf = cmp.mean(fam, "UF", metric), rs = cmp.mean(fam, "RS", metric), cnp = cmp.mean(fam, "CNP", metric);
+      e = "UF " + v(uf, d) + ", RS " + v(rs, d) + ", CNP " + v(cnp, d);
+      return uf > rs && rs > cnp;
+    };
+  };
+  fs.push_back({"% tasks complete: UF > RS > CNP in every family", four, ordered("pct_complete", 1)});
+  fs.push_back({"UF completes the most tasks in the homogeneous family and the fewest in the central one",
+                {""},
+                [&](const std::string&, std::string& e) {
+                  std::vector<double> pct;
+                  for (const std::string& f : four) pct.push_back(cmp.mean(f, "UF", "pct_complete"));
+                  for (std::size_t i = 0; i < four.size(); ++i) e += (i ? ", " : "UF: ") + four[i] + " " + v(pct[i], 1);
+                  return *std::max_element(pct.begin(), pct.end()) == pct[0] &&
+                         *std::min_element(pct.begin(), pct.end()) == pct[2];
+                }});
+  fs.push_back({"UF travels the least per completed task, at most 0.7 of RS's and CNP's (about half)", four,
+                [&](const std::string& fam, std::string& e) {
+                  const double uf = cmp.mean(fam, "UF", "distance_per_task"), rs = cmp.mean(fam, "RS", "distance_per_task"),
+                               cnp = cmp.mean(fam, "CNP", "distance_per_task");
+                  e = "UF/RS " + v(uf / rs, 2) + ", UF/CNP " + v(uf / cnp, 2);
+                  return uf <= 0.7 * rs && uf <= 0.7 * cnp;
+                }});
+  fs.push_back({"CNP has the best (lowest) reactivity", four, [&](const std::string& fam, std::string& e) {
+                  const double uf = cmp.mean(fam, "UF", "reactivity"), rs = cmp.mean(fam, "RS", "reactivity"),
+                               cnp = cmp.mean(fam, "CNP", "reactivity");
+                  e = "UF " + v(uf, 1) + ", RS " + v(rs, 1) + ", CNP " + v(cnp, 1);
+                  return cnp < uf && cnp < rs;
+                }});
+  fs.push_back({"CNP sends 50-90 times UF's messages", four, [&](const std::string& fam, std::string& e) {
+                  const double r = cmp.mean(fam, "CNP", "messages") / cmp.mean(fam, "UF", "messages");
+                  e = v(r, 0) + "x";
+                  return r >= 50.0 && r <= 90.0;
+                }});
+  fs.push_back({"fairness: UF > RS > CNP", four, ordered("fairness", 3)});
+  fs.push_back({"the knapsack robot completes fewer tasks than UF and travels more per task, with better reactivity",
+                {"homogeneous"},
+                [&](const std::string& fam, std::string& e) {
+                  const double kp = ks.mean(fam, "KS", "pct_complete"), up = ks.mean(fam, "UF", "pct_complete");
+                  const double kd = ks.mean(fam, "KS", "distance_per_task"), ud = ks.mean(fam, "UF", "distance_per_task");
+                  const double kr = ks.mean(fam, "KS", "reactivity"), ur = ks.mean(fam, "UF", "reactivity");
+                  e = "%TC KS " + v(kp, 1) + " / UF " + v(up, 1) + ", DT/TC " + v(kd, 1) + " / " + v(ud, 1) +
+                      ", reactivity " + v(kr, 1) + " / " + v(ur, 1);
+                  return kp < up && kd > ud && kr < ur;
+                }});
+  fs.push_back({"proximity-heavy weights complete the most tasks with the least distance per task",
+                {""},
+                [&](const std::string&, std::string& e) {
+                  const std::vector<std::string> sets = {"UF w=0.25/0.25/0.25/0.25", "UF proximity 0.50", "UF priority 0.50",
+                                                         "UF suitability 0.50", "UF rarity 0.50"};
+                  bool best = true;
+                  const double p = w.mean("", "UF proximity 0.50", "pct_complete");
+                  const double d = w.mean("", "UF proximity 0.50", "distance_per_task");
+                  for (const std::string& x : sets) {
+                    best = best && w.mean("", x, "pct_complete") <= p && w.mean("", x, "distance_per_task") >= d;
+                  }
+                  e = "proximity 0.50: %TC " + v(p, 2) + ", DT/TC " + v(d, 1) + "; all 0.25: %TC " +
+                      v(w.mean("", sets[0], "pct_complete"), 2);
+                  return best;
+                }});
+  fs.push_back({"the sigmoid's m and s make no difference (%TC within 0.5 points over the nine settings)",
+                {"homogeneous", "random"},
+                [&](const std::string& fam, std::string& e) {
+                  double lo = 1e300, hi = -1e300;
+                  for (const char* m : {"125", "166.67", "250"}) {
+                    for (const char* sd : {"50", "100", "150"}) {
+                      const double x = prox.mean(fam, std::string("UF sigmoid m=") + m + " s=" + sd, "pct_complete");
+                      lo = std::min(lo, x);
+                      hi = std::max(hi, x);
+                    }
+                  }
+                  e = "%TC " + v(lo, 2) + " .. " + v(hi, 2);
+                  return hi - lo <= 0.5;
+                }});
+
+  std::string md = "## Findings\n\n";
+  md += "Each of the study's findings, checked on our means family by family.\n\n";
+  md += "| the study's finding | ours | evidence (our means) |\n|---|---|---|\n";
+  for (const Finding& f : fs) md += verdict_line(f);
+  return md + "\n";
+}
+
+}  // namespace
+
+std::string reproduction_report(const std::string& study_json, const std::string& study_name,
+                                const std::map<std::string, std::string>& aggregates, const std::string& command) {
+  std::string source;
+  const std::vector<StudyTable> tables = read_study(study_json, study_name, source);
+  std::map<std::string, SuiteAggregates> suites;
+  for (const char* name : kReproductionSuites) {
+    const auto it = aggregates.find(name);
+    if (it == aggregates.end()) throw Error("reproduction: no aggregates of the suite '" + std::string(name) + "'");
+    suites.emplace(name, SuiteAggregates(name, it->second));
+  }
+  std::string md = "# Reproduction of the source study\n\n";
+  md += "Reproduce with `" + command + "`. The study's numbers: " + source +
+        ". Ours: the mean over our runs with its 95% Student t interval (docs/model.md#metrics); "
+        "`ours - study` is the difference of the means. Our communications count deliveries, one per "
+        "recipient (docs/model.md#messages), which is not the study's count, so that row compares "
+        "orders of magnitude only.\n\n";
+  md += findings_markdown(suites);
+  for (const StudyTable& t : tables) {
+    const auto it = suites.find(t.suite);
+    if (it == suites.end()) throw Error(study_name + ": table " + t.id + " names the suite '" + t.suite + "'");
+    md += table_markdown(t, it->second);
+  }
+  return md;
+}
+
+std::string run_reproduction(const ReproductionSpec& spec, const CapabilityData& data, const std::string& study_json,
+                             const std::string& study_name, const std::string& command) {
+  // check the study's numbers before hours of runs
+  std::string source;
+  read_study(study_json, study_name, source);
+  make_output_folder(spec.out_dir);
+  std::map<std::string, std::string> aggregates;
+  for (const char* name : kReproductionSuites) {
+    const SuiteDef& suite = find_suite(name);
+    SuiteRunOptions opts;
+    opts.scenarios_per_set = spec.scenarios_per_set;
+    opts.seed = spec.seed;
+    HarnessOptions h;
+    h.threads = spec.threads;
+    h.progress = spec.progress;
+    h.out_dir = spec.out_dir + "/" + name;
+    const HarnessReport r = run_bench(make_plan(suite, opts), data, make_runner(suite, opts, data), h);
+    aggregates.emplace(name, r.outputs.aggregates_json);
+  }
+  const std::string md = reproduction_report(study_json, study_name, aggregates, command);
+  write_file_atomically(spec.out_dir + "/reproduction.md", md);
+  return md;
+}
+
+}  // namespace dta
