@@ -139,10 +139,11 @@ void run_reproduce(ReproduceArgs a, const GlobalOptions& global) {
   std::string command = "dta reproduce";
   if (a.spec.scenarios_per_set > 0) command += " --count " + std::to_string(a.spec.scenarios_per_set);
   if (a.spec.seed != 1) command += " --seed " + std::to_string(a.spec.seed);
+  if (a.spec.sensitivity) command += " --sensitivity";
   const std::string md = run_reproduction(a.spec, load_data(global), read_file_text(study_file), study_file, command);
   if (!a.quiet) std::cout << md;
   std::cout << "reproduce: report in " << a.spec.out_dir << "/reproduction.md, runs in " << a.spec.out_dir
-            << "/{comparison,knapsack,weights,proximity}\n";
+            << "/{comparison,knapsack,weights,proximity" << (a.spec.sensitivity ? ",sensitivity" : "") << "}\n";
 }
 
 void run_merge(const std::vector<std::string>& dirs, const std::string& out, bool quiet) {
@@ -229,6 +230,9 @@ void add_bench_commands(CLI::App& root, const GlobalOptions& global) {
       ->default_val("reproduction");
   repro->add_option("--study", rep->study, "the study's numbers (default: DATA_DIR/study/results.json)")
       ->check(CLI::ExistingFile);
+  repro->add_flag("--sensitivity", rep->spec.sensitivity,
+                  "also run the comparison suite under each changed option (horizon, CNP's auction period and "
+                  "re-auction) into OUT/sensitivity/ and add which findings move");
   repro->add_flag("--no-progress", rep->no_progress, "no progress line, even on a terminal");
   repro->add_flag("--quiet", rep->quiet, "print only the final line, not the report");
   repro->callback([rep, &global] { run_reproduce(*rep, global); });

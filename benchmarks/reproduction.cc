@@ -187,17 +187,16 @@ std::string verdict_line(const Finding& f) {
   return "| " + f.text + " | " + verdict + " | " + ev + " |\n";
 }
 
-std::string findings_markdown(const std::map<std::string, SuiteAggregates>& s) {
-  const SuiteAggregates& cmp = s.at("comparison");
-  const SuiteAggregates& ks = s.at("knapsack");
-  const SuiteAggregates& w = s.at("weights");
-  const SuiteAggregates& prox = s.at("proximity");
-  const std::vector<std::string> four = {"homogeneous", "random", "central", "multi"};
-  auto v = [](double x, int d) { return fixed(x, d); };
+const std::vector<std::string> kFourFamilies = {"homogeneous", "random", "central", "multi"};
+std::string v(double x, int decimals) { return fixed(x, decimals); }
+
+// the findings of the comparison suite's tables (5.4-5.7); `cmp` must outlive them
+std::vector<Finding> comparison_findings(const SuiteAggregates& cmp) {
+  const std::vector<std::string>& four = kFourFamilies;
   std::vector<Finding> fs;
 
   auto ordered = [&](const std::string& metric, int d) {
-    return [&cmp, metric, d, v](const std::string& fam, std::string& e) {
+    return [&cmp, metric, d](const std::string& fam, std::string& e) {
       const double uf = cmp.mean(fam, "UF", metric), rs = cmp.mean(fam, "RS", metric), cnp = cmp.mean(fam, "CNP", metric);
       e = "UF " + v(uf, d) + ", RS " + v(rs, d) + ", CNP " + v(cnp, d);
       return uf > rs && rs > cnp;
@@ -208,8 +207,9 @@ std::string findings_markdown(const std::map<std::string, SuiteAggregates>& s) {
                 {""},
                 [&](const std::string&, std::string& e) {
                   std::vector<double> pct;
-                  for (const std::string& f : four) pct.push_back(cmp.mean(f, "UF", "pct_complete"));
-                  for (std::size_t i = 0; i < four.size(); ++i) e += (i ? ", " : "UF: ") + four[i] + " " + v(pct[i], 1);
+                  const std::vector<std::string>& fams = kFourFamilies;
+                  for (const std::string& f : fams) pct.push_back(cmp.mean(f, "UF", "pct_complete"));
+                  for (std::size_t i = 0; i < fams.size(); ++i) e += (i ? ", " : "UF: ") + fams[i] + " " + v(pct[i], 1);
                   return *std::max_element(pct.begin(), pct.end()) == pct[0] &&
                          *std::min_element(pct.begin(), pct.end()) == pct[2];
                 }});
@@ -232,6 +232,12 @@ std::string findings_markdown(const std::map<std::string, SuiteAggregates>& s) {
                   return r >= 50.0 && r <= 90.0;
                 }});
   fs.push_back({"fairness: UF > RS > CNP", four, ordered("fairness", 3)});
+  return fs;
+}
+
+// the findings of the knapsack, weights and proximity tables (5.1-5.3)
+std::vector<Finding> side_findings(const SuiteAggregates& ks, const SuiteAggregates& w, const SuiteAggregates& prox) {
+  std::vector<Finding> fs;
   fs.push_back({"the knapsack robot completes fewer tasks than UF and travels more per task, with better reactivity",
                 {"homogeneous"},
                 [&](const std::string& fam, std::string& e) {
@@ -272,6 +278,12 @@ std::string findings_markdown(const std::map<std::string, SuiteAggregates>& s) {
                   return hi - lo <= 0.5;
                 }});
 
+  return fs;
+}
+
+std::string findings_markdown(const std::map<std::string, SuiteAggregates>& s) {
+  std::vector<Finding> fs = comparison_findings(s.at("comparison"));
+  for (Finding& f : side_findings(s.at("knapsack"), s.at("weights"), s.at("proximity"))) fs.push_back(std::move(f));
   std::string md = "## Findings\n\n";
   md += "Each of the study's findings, checked on our means family by family.\n\n";
   md += "| the study's finding | ours | evidence (our means) |\n|---|---|---|\n";
@@ -279,10 +291,85 @@ std::string findings_markdown(const std::map<std::string, SuiteAggregates>& s) {
   return md + "\n";
 }
 
+// in how many of its families a finding holds: "4 of 4"
+std::string holds_count(const Finding& f) {
+  std::size_t yes = 0;
+  for (const std::string& fam : f.families) {
+    std::string evidence;
+    if (f.holds(fam, evidence)) ++yes;
+  }
+  return std::to_string(yes) + " of " + std::to_string(f.families.size());
+}
+
+std::string sensitivity_markdown(const SuiteAggregates& base, const std::vector<SensitivityRun>& runs) {
+  std::vector<SuiteAggregates> aggs;
+  for (const SensitivityRun& r : runs) aggs.emplace_back("sensitivity/" + r.name, r.aggregates_json);
+  std::string md = "## Sensitivity\n\n";
+  md += "The comparison suite again under one changed option each (every other option at its default); for each "
+        "finding of Tables 5.4-5.7, the families in which it holds, then the pooled means it rests on.\n\n";
+  md += "| setting | what changes |\n|---|---|\n| default | the options of docs/model.md |\n";
+  for (const SensitivityRun& r : runs) md += "| " + r.name + " | " + r.what + " |\n";
+  md += "\n| the study's finding | default";
+  for (const SensitivityRun& r : runs) md += " | " + r.name;
+  md += " |\n|---|---";
+  for (std::size_t i = 0; i < runs.size(); ++i) md += "|---";
+  md += "|\n";
+  const std::vector<Finding> fb = comparison_findings(base);
+  std::vector<std::vector<Finding>> fr;
+  for (const SuiteAggregates& a : aggs) fr.push_back(comparison_findings(a));
+  for (std::size_t i = 0; i < fb.size(); ++i) {
+    md += "| " + fb[i].text + " | " + holds_count(fb[i]);
+    for (const std::vector<Finding>& f : fr) md += " | " + holds_count(f[i]);
+    md += " |\n";
+  }
+  // the pooled means behind them
+  struct Quantity {
+    const char* label;
+    std::function<double(const SuiteAggregates&)> of;
+    int decimals;
+  };
+  const std::vector<Quantity> qs = {
+      {"UF % tasks complete", [](const SuiteAggregates& a) { return a.mean("", "UF", "pct_complete"); }, 1},
+      {"RS % tasks complete", [](const SuiteAggregates& a) { return a.mean("", "RS", "pct_complete"); }, 1},
+      {"CNP % tasks complete", [](const SuiteAggregates& a) { return a.mean("", "CNP", "pct_complete"); }, 1},
+      {"UF reactivity", [](const SuiteAggregates& a) { return a.mean("", "UF", "reactivity"); }, 1},
+      {"CNP reactivity", [](const SuiteAggregates& a) { return a.mean("", "CNP", "reactivity"); }, 1},
+      {"CNP / UF messages",
+       [](const SuiteAggregates& a) { return a.mean("", "CNP", "messages") / a.mean("", "UF", "messages"); }, 0},
+  };
+  md += "\n| pooled mean | default";
+  for (const SensitivityRun& r : runs) md += " | " + r.name;
+  md += " |\n|---|---:";
+  for (std::size_t i = 0; i < runs.size(); ++i) md += "|---:";
+  md += "|\n";
+  for (const Quantity& q : qs) {
+    md += std::string("| ") + q.label + " | " + v(q.of(base), q.decimals);
+    for (const SuiteAggregates& a : aggs) md += " | " + v(q.of(a), q.decimals);
+    md += " |\n";
+  }
+  return md + "\n";
+}
+
+// the options the sensitivity study changes, one at a time
+struct SensitivityOption {
+  const char* name;
+  const char* what;
+  void (*apply)(SimOptions&);
+};
+const SensitivityOption kSensitivity[] = {
+    {"horizon 5000", "the horizon: 5,000 cycles instead of 10,000", [](SimOptions& o) { o.max_cycles = 5000; }},
+    {"horizon 20000", "the horizon: 20,000 cycles", [](SimOptions& o) { o.max_cycles = 20000; }},
+    {"auction 1", "CNP's auctions stay open 1 cycle instead of 10", [](SimOptions& o) { o.cnp_auction_period = 1; }},
+    {"auction 50", "CNP's auctions stay open 50 cycles", [](SimOptions& o) { o.cnp_auction_period = 50; }},
+    {"re-auction 200", "CNP's contractor re-auctions a task not completed 200 cycles after its award (off in the study)",
+     [](SimOptions& o) { o.cnp_completion_timeout = 200; }},
+};
+
 }  // namespace
 
 std::string reproduction_report(const std::string& study_json, const std::string& study_name,
-                                const std::map<std::string, std::string>& aggregates, const std::string& command) {
+                                const std::map<std::string, std::string>& aggregates, const std::string& command,
+                                const std::vector<SensitivityRun>& sensitivity) {
   std::string source;
   const std::vector<StudyTable> tables = read_study(study_json, study_name, source);
   std::map<std::string, SuiteAggregates> suites;
@@ -298,6 +385,7 @@ std::string reproduction_report(const std::string& study_json, const std::string
         "recipient (docs/model.md#messages), which is not the study's count, so that row compares "
         "orders of magnitude only.\n\n";
   md += findings_markdown(suites);
+  if (!sensitivity.empty()) md += sensitivity_markdown(suites.at("comparison"), sensitivity);
   for (const StudyTable& t : tables) {
     const auto it = suites.find(t.suite);
     if (it == suites.end()) throw Error(study_name + ": table " + t.id + " names the suite '" + t.suite + "'");
@@ -312,20 +400,30 @@ std::string run_reproduction(const ReproductionSpec& spec, const CapabilityData&
   std::string source;
   read_study(study_json, study_name, source);
   make_output_folder(spec.out_dir);
-  std::map<std::string, std::string> aggregates;
-  for (const char* name : kReproductionSuites) {
+  auto run_suite = [&](const std::string& name, const std::string& dir, void (*change)(SimOptions&)) {
     const SuiteDef& suite = find_suite(name);
     SuiteRunOptions opts;
     opts.scenarios_per_set = spec.scenarios_per_set;
     opts.seed = spec.seed;
+    if (change != nullptr) change(opts.sim);
     HarnessOptions h;
     h.threads = spec.threads;
     h.progress = spec.progress;
-    h.out_dir = spec.out_dir + "/" + name;
-    const HarnessReport r = run_bench(make_plan(suite, opts), data, make_runner(suite, opts, data), h);
-    aggregates.emplace(name, r.outputs.aggregates_json);
+    h.out_dir = dir;
+    return run_bench(make_plan(suite, opts), data, make_runner(suite, opts, data), h).outputs.aggregates_json;
+  };
+  std::map<std::string, std::string> aggregates;
+  for (const char* name : kReproductionSuites) aggregates.emplace(name, run_suite(name, spec.out_dir + "/" + name, nullptr));
+  std::vector<SensitivityRun> sensitivity;
+  if (spec.sensitivity) {
+    make_output_folder(spec.out_dir + "/sensitivity");
+    for (const SensitivityOption& o : kSensitivity) {
+      std::string dir = o.name;
+      std::replace(dir.begin(), dir.end(), ' ', '-');
+      sensitivity.push_back({o.name, o.what, run_suite("comparison", spec.out_dir + "/sensitivity/" + dir, o.apply)});
+    }
   }
-  const std::string md = reproduction_report(study_json, study_name, aggregates, command);
+  const std::string md = reproduction_report(study_json, study_name, aggregates, command, sensitivity);
   write_file_atomically(spec.out_dir + "/reproduction.md", md);
   return md;
 }

@@ -5,7 +5,8 @@
 //   std::string md = dta::run_reproduction(spec, data, study_json_text);
 //
 // run_reproduction runs the four suites behind the study's tables (comparison, knapsack,
-// weights, proximity) through the resumable harness into OUT/SUITE, then builds the report
+// weights, proximity) through the resumable harness into OUT/SUITE (and with `sensitivity` the
+// comparison suite under each changed option into OUT/sensitivity/NAME), then builds the report
 // from their aggregates.json alone (reproduction_report), so the report of a finished folder
 // is a pure function of those files and the study's numbers (data/study/results.json).
 //
@@ -17,6 +18,7 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "model/capability_data.h"
 
@@ -28,6 +30,14 @@ struct ReproductionSpec {
   std::uint64_t seed = 1;                // base seed of the generated scenarios
   int threads = 0;                       // worker threads; 0: one per core
   bool progress = true;                  // the harness's progress line on a terminal
+  bool sensitivity = false;              // also the comparison suite under each changed option
+};
+
+// the comparison suite under one changed option: its name, what it changes, its aggregates.json
+struct SensitivityRun {
+  std::string name;
+  std::string what;
+  std::string aggregates_json;
 };
 
 // the suites the report needs, in run order
@@ -37,8 +47,11 @@ inline const char* const kReproductionSuites[] = {"comparison", "knapsack", "wei
 // `study_name` in errors) and each suite's aggregates.json text, by suite name; `command` is
 // printed as the line that reproduces it. Throws dta::Error naming the file and the field on a
 // malformed input or a missing suite, family, variant or metric.
+// With `sensitivity`, a section shows in how many families each finding of Tables 5.4-5.7 holds
+// under each changed option, and the pooled means behind them.
 std::string reproduction_report(const std::string& study_json, const std::string& study_name,
-                                const std::map<std::string, std::string>& aggregates, const std::string& command);
+                                const std::map<std::string, std::string>& aggregates, const std::string& command,
+                                const std::vector<SensitivityRun>& sensitivity = {});
 
 // Checks the study's numbers, runs (or resumes) the suites, writes OUT/reproduction.md
 // atomically and returns its text.

@@ -129,6 +129,25 @@ TEST(Reproduction, TablesPutTheStudyBesideOurInterval) {
   EXPECT_NE(md.find("| KS | % tasks complete | 43.89 | 100.00 |"), std::string::npos);
 }
 
+TEST(Reproduction, SensitivityCountsTheFamiliesOfEachFinding) {
+  Inputs in;
+  Aggregates changed({"UF", "RS", "CNP", "KS"});
+  for (const std::string& f : kFamilies) {  // %TC UF > RS > CNP everywhere once the option changes
+    changed.set(f, "UF", "pct_complete", 80);
+    changed.set(f, "RS", "pct_complete", 60);
+    changed.set(f, "CNP", "pct_complete", 40);
+  }
+  changed.set("", "CNP", "messages", 5000);
+  const std::vector<SensitivityRun> runs = {{"horizon 5000", "the horizon", changed.text()}};
+  const std::string md = reproduction_report(study_text(), "data/study/results.json", in.texts(), "x", runs);
+  EXPECT_NE(md.find("## Sensitivity"), std::string::npos);
+  EXPECT_NE(md.find("| horizon 5000 | the horizon |"), std::string::npos);
+  EXPECT_NE(md.find("| % tasks complete: UF > RS > CNP in every family | 0 of 4 | 4 of 4 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| CNP / UF messages | 1 | 50 |"), std::string::npos) << md;
+  // without runs, no section
+  EXPECT_EQ(std::string::npos, reproduction_report(study_text(), "s", in.texts(), "x").find("## Sensitivity"));
+}
+
 TEST(Reproduction, BadInputsAreNamed) {
   Inputs in;
   auto texts = in.texts();

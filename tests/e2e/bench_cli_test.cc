@@ -234,6 +234,15 @@ TEST(ReproduceCli, WritesTheReportBesideTheStudyAndResumes) {
   ASSERT_EQ(0, r.exit_code) << r;
   EXPECT_EQ(0u, r.out.find("reproduce: report in ")) << r;
   EXPECT_EQ(md, read_file(out + "/reproduction.md"));
+  // the sensitivity study adds the comparison suite under each changed option
+  r = run_dta({"reproduce", "--count", "1", "--sensitivity", "--no-progress", "--out", out, "--quiet"});
+  ASSERT_EQ(0, r.exit_code) << r;
+  const std::string with = read_file(out + "/reproduction.md");
+  EXPECT_NE(with.find("Reproduce with `dta reproduce --count 1 --sensitivity`"), std::string::npos);
+  EXPECT_NE(with.find("## Sensitivity"), std::string::npos);
+  for (const char* dir : {"horizon-5000", "horizon-20000", "auction-1", "auction-50", "re-auction-200"}) {
+    EXPECT_TRUE(fs::exists(out + "/sensitivity/" + dir + "/aggregates.json")) << dir;
+  }
   // a malformed file of the study's numbers is named, before any run
   write_file(out + "-bad.json", "{\"tables\": 1}");
   r = run_dta({"reproduce", "--count", "1", "--study", out + "-bad.json", "--out", out + "-none"});
