@@ -188,7 +188,6 @@ std::string verdict_line(const Finding& f) {
 }
 
 const std::vector<std::string> kFourFamilies = {"homogeneous", "random", "central", "multi"};
-std::string v(double x, int decimals) { return fixed(x, decimals); }
 
 // the findings of the comparison suite's tables (5.4-5.7); `cmp` must outlive them
 std::vector<Finding> comparison_findings(const SuiteAggregates& cmp) {
@@ -198,7 +197,7 @@ std::vector<Finding> comparison_findings(const SuiteAggregates& cmp) {
   auto ordered = [&](const std::string& metric, int d) {
     return [&cmp, metric, d](const std::string& fam, std::string& e) {
       const double uf = cmp.mean(fam, "UF", metric), rs = cmp.mean(fam, "RS", metric), cnp = cmp.mean(fam, "CNP", metric);
-      e = "UF " + v(uf, d) + ", RS " + v(rs, d) + ", CNP " + v(cnp, d);
+      e = "UF " + fixed(uf, d) + ", RS " + fixed(rs, d) + ", CNP " + fixed(cnp, d);
       return uf > rs && rs > cnp;
     };
   };
@@ -209,7 +208,7 @@ std::vector<Finding> comparison_findings(const SuiteAggregates& cmp) {
                   std::vector<double> pct;
                   const std::vector<std::string>& fams = kFourFamilies;
                   for (const std::string& f : fams) pct.push_back(cmp.mean(f, "UF", "pct_complete"));
-                  for (std::size_t i = 0; i < fams.size(); ++i) e += (i ? ", " : "UF: ") + fams[i] + " " + v(pct[i], 1);
+                  for (std::size_t i = 0; i < fams.size(); ++i) e += (i ? ", " : "UF: ") + fams[i] + " " + fixed(pct[i], 1);
                   return *std::max_element(pct.begin(), pct.end()) == pct[0] &&
                          *std::min_element(pct.begin(), pct.end()) == pct[2];
                 }});
@@ -217,18 +216,18 @@ std::vector<Finding> comparison_findings(const SuiteAggregates& cmp) {
                 [&](const std::string& fam, std::string& e) {
                   const double uf = cmp.mean(fam, "UF", "distance_per_task"), rs = cmp.mean(fam, "RS", "distance_per_task"),
                                cnp = cmp.mean(fam, "CNP", "distance_per_task");
-                  e = "UF/RS " + v(uf / rs, 2) + ", UF/CNP " + v(uf / cnp, 2);
+                  e = "UF/RS " + fixed(uf / rs, 2) + ", UF/CNP " + fixed(uf / cnp, 2);
                   return uf <= 0.7 * rs && uf <= 0.7 * cnp;
                 }});
   fs.push_back({"CNP has the best (lowest) reactivity", four, [&](const std::string& fam, std::string& e) {
                   const double uf = cmp.mean(fam, "UF", "reactivity"), rs = cmp.mean(fam, "RS", "reactivity"),
                                cnp = cmp.mean(fam, "CNP", "reactivity");
-                  e = "UF " + v(uf, 1) + ", RS " + v(rs, 1) + ", CNP " + v(cnp, 1);
+                  e = "UF " + fixed(uf, 1) + ", RS " + fixed(rs, 1) + ", CNP " + fixed(cnp, 1);
                   return cnp < uf && cnp < rs;
                 }});
   fs.push_back({"CNP sends 50-90 times UF's messages", four, [&](const std::string& fam, std::string& e) {
                   const double r = cmp.mean(fam, "CNP", "messages") / cmp.mean(fam, "UF", "messages");
-                  e = v(r, 0) + "x";
+                  e = fixed(r, 0) + "x";
                   return r >= 50.0 && r <= 90.0;
                 }});
   fs.push_back({"fairness: UF > RS > CNP", four, ordered("fairness", 3)});
@@ -244,8 +243,8 @@ std::vector<Finding> side_findings(const SuiteAggregates& ks, const SuiteAggrega
                   const double kp = ks.mean(fam, "KS", "pct_complete"), up = ks.mean(fam, "UF", "pct_complete");
                   const double kd = ks.mean(fam, "KS", "distance_per_task"), ud = ks.mean(fam, "UF", "distance_per_task");
                   const double kr = ks.mean(fam, "KS", "reactivity"), ur = ks.mean(fam, "UF", "reactivity");
-                  e = "%TC KS " + v(kp, 1) + " / UF " + v(up, 1) + ", DT/TC " + v(kd, 1) + " / " + v(ud, 1) +
-                      ", reactivity " + v(kr, 1) + " / " + v(ur, 1);
+                  e = "%TC KS " + fixed(kp, 1) + " / UF " + fixed(up, 1) + ", DT/TC " + fixed(kd, 1) + " / " + fixed(ud, 1) +
+                      ", reactivity " + fixed(kr, 1) + " / " + fixed(ur, 1);
                   return kp < up && kd > ud && kr < ur;
                 }});
   fs.push_back({"proximity-heavy weights complete the most tasks with the least distance per task",
@@ -259,8 +258,8 @@ std::vector<Finding> side_findings(const SuiteAggregates& ks, const SuiteAggrega
                   for (const std::string& x : sets) {
                     best = best && w.mean("", x, "pct_complete") <= p && w.mean("", x, "distance_per_task") >= d;
                   }
-                  e = "proximity 0.50: %TC " + v(p, 2) + ", DT/TC " + v(d, 1) + "; all 0.25: %TC " +
-                      v(w.mean("", sets[0], "pct_complete"), 2);
+                  e = "proximity 0.50: %TC " + fixed(p, 2) + ", DT/TC " + fixed(d, 1) + "; all 0.25: %TC " +
+                      fixed(w.mean("", sets[0], "pct_complete"), 2);
                   return best;
                 }});
   fs.push_back({"the sigmoid's m and s make no difference (%TC within 0.5 points over the nine settings)",
@@ -274,7 +273,7 @@ std::vector<Finding> side_findings(const SuiteAggregates& ks, const SuiteAggrega
                       hi = std::max(hi, x);
                     }
                   }
-                  e = "%TC " + v(lo, 2) + " .. " + v(hi, 2);
+                  e = "%TC " + fixed(lo, 2) + " .. " + fixed(hi, 2);
                   return hi - lo <= 0.5;
                 }});
 
@@ -343,8 +342,8 @@ std::string sensitivity_markdown(const SuiteAggregates& base, const std::vector<
   for (std::size_t i = 0; i < runs.size(); ++i) md += "|---:";
   md += "|\n";
   for (const Quantity& q : qs) {
-    md += std::string("| ") + q.label + " | " + v(q.of(base), q.decimals);
-    for (const SuiteAggregates& a : aggs) md += " | " + v(q.of(a), q.decimals);
+    md += std::string("| ") + q.label + " | " + fixed(q.of(base), q.decimals);
+    for (const SuiteAggregates& a : aggs) md += " | " + fixed(q.of(a), q.decimals);
     md += " |\n";
   }
   return md + "\n";
