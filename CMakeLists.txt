@@ -21,6 +21,7 @@ option(DTA_SANITIZE_THREAD "Build with the thread sanitizer (for the threaded ha
 option(DTA_BUILD_TESTS "Build the test suite" ON)
 option(DTA_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(DTA_FUZZ "Build the libFuzzer targets under tests/fuzz (needs clang)" OFF)
+option(DTA_BUILD_PYTHON "Build the dta Python module under python/ (pybind11)" ON)
 
 find_program(DTA_CCACHE ccache)
 if(DTA_CCACHE)
@@ -48,6 +49,10 @@ add_subdirectory(benchmarks)
 add_subdirectory(plots)
 add_subdirectory(app)
 add_subdirectory(examples)
+# the module is loaded into an uninstrumented python3, which the sanitizer runtimes refuse
+if(DTA_BUILD_PYTHON AND NOT (DTA_SANITIZE OR DTA_SANITIZE_THREAD OR DTA_FUZZ))
+  add_subdirectory(python)
+endif()
 if(DTA_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

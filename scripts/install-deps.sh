@@ -16,6 +16,10 @@ packages=(
   libtbb-dev             # oneTBB
   nlohmann-json3-dev
   python3                # end-to-end test driver
+  python3-dev            # the Python module (python/): Python.h and the CMake Development.Module component
+  pybind11-dev           # pybind11 2.10: the module's bindings (CMake config pybind11Config)
+  python3-numpy          # the module's arrays: robots, tasks, run records, solver inputs and solutions
+  python3-pytest         # python/tests: the module against the dta program (ctest python_test)
   gnuplot-nox            # dta plot: the study's charts
   chromium               # replay_test: the replay page in headless Chromium (large, ~100 MB installed)
   clang libclang-rt-14-dev  # scripts/fuzz.sh: the libFuzzer targets (clang 14 and its fuzzer runtime)
