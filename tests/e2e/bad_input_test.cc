@@ -297,15 +297,15 @@ TEST(UsageErrors, OneLineNamingTheNearestKnownWordAndTheHelp) {
   };
   const std::vector<Usage> cases = {
       {{"generat"}, "dta: error: unknown subcommand 'generat' of `dta` (valid: scenario, solve, instance, generate, bench, "
-                    "merge, tune, eval, run, verify, utility, oracle, gap, hardness, plot, replay); did you mean "
+                    "reproduce, merge, tune, eval, run, verify, utility, oracle, gap, hardness, plot, replay); did you mean "
                     "'generate'? (see `dta --help`)"},
       {{"hardness", "grwth"}, "dta: error: unknown subcommand 'grwth' of `dta hardness` (valid: reduce, growth, "
                               "online); did you mean 'growth'? (see `dta hardness --help`)"},
       {{"run", good, "--alocator", "uf"},
        "dta: error: unknown flag '--alocator' of `dta run`; did you mean '--allocator'? (see `dta run --help`)"},
       {{"run", good, "--frobnicate=3"}, "dta: error: unknown flag '--frobnicate' of `dta run` (see `dta run --help`)"},
-      {{}, "dta: error: `dta` needs a subcommand: scenario, solve, instance, generate, bench, merge, tune, eval, run, "
-           "verify, utility, oracle, gap, hardness, plot, replay (see `dta --help`)"},
+      {{}, "dta: error: `dta` needs a subcommand: scenario, solve, instance, generate, bench, reproduce, merge, tune, eval, "
+           "run, verify, utility, oracle, gap, hardness, plot, replay (see `dta --help`)"},
       {{"hardness"}, "dta: error: `dta hardness` needs a subcommand: reduce, growth, online (see `dta hardness --help`)"},
   };
   for (const Usage& c : cases) {
