@@ -54,15 +54,20 @@ bool CbbaState::is_done(TaskId task) const { return std::binary_search(done_.beg
 
 bool CbbaState::learn(const TaskInfo& task) {
   if (is_done(task.id) || find(task.id) != nullptr) return false;
+  const Entry e = new_entry(task);
+  auto it = std::lower_bound(entries_.begin(), entries_.end(), task.id, [](const Entry& x, TaskId t) { return x.task.id < t; });
+  entries_.insert(it, e);
+  stale_ = true;
+  return true;
+}
+
+CbbaState::Entry CbbaState::new_entry(const TaskInfo& task) const {
   Entry e;
   e.task = task;
   if (utility_->suitability(capabilities_, task.required) > 0.0) {
     e.reward = std::max(0.0, utility_->static_part(capabilities_, task.required, task.priority));
   }
-  auto it = std::lower_bound(entries_.begin(), entries_.end(), task.id, [](const Entry& x, TaskId t) { return x.task.id < t; });
-  entries_.insert(it, e);
-  stale_ = true;
-  return true;
+  return e;
 }
 
 void CbbaState::release_from(std::size_t n) {
@@ -186,28 +191,78 @@ bool CbbaState::build(const CbbaSelf& self) {
   return changed;
 }
 
+namespace {
+
+bool ids_ascending(std::span<const CbbaBid> bids) {
+  for (std::size_t n = 1; n < bids.size(); ++n) {
+    if (!(bids[n - 1].task.id < bids[n].task.id)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+void CbbaState::mark_done_sorted(std::span<const TaskId> done, bool& changed) {
+  // the same done set as its own (the usual case): nothing new
+  if (done.size() == done_.size() && std::equal(done.begin(), done.end(), done_.begin())) return;
+  // the ones it did not know done, in ascending order (both lists are by id)
+  fresh_done_.clear();
+  std::size_t d = 0;
+  for (TaskId t : done) {
+    while (d < done_.size() && done_[d] < t) ++d;
+    if (d < done_.size() && done_[d] == t) continue;
+    if (!fresh_done_.empty() && !(fresh_done_.back() < t)) continue;  // a repeat
+    fresh_done_.push_back(t);
+  }
+  if (fresh_done_.empty()) return;
+  // as mark_done on each in turn: the done set and the entries in one pass each, then the
+  // bundle, task by task (an entry released by an earlier one and erased by a later one ends
+  // erased either way)
+  stale_ = true;
+  const std::size_t old = done_.size();
+  done_.insert(done_.end(), fresh_done_.begin(), fresh_done_.end());
+  std::inplace_merge(done_.begin(), done_.begin() + static_cast<std::ptrdiff_t>(old), done_.end());
+  std::size_t f = 0;
+  std::erase_if(entries_, [&](const Entry& e) {
+    while (f < fresh_done_.size() && fresh_done_[f] < e.task.id) ++f;
+    return f < fresh_done_.size() && fresh_done_[f] == e.task.id;
+  });
+  for (TaskId t : fresh_done_) {
+    for (std::size_t n = 0; n < bundle_.size(); ++n) {
+      if (bundle_[n].task.id != t) continue;
+      const bool later = n + 1 < bundle_.size();
+      release_from(n);
+      changed = later || changed;
+      break;
+    }
+  }
+}
+
 bool CbbaState::merge(RobotId k, std::span<const CbbaBid> bids, std::span<const double> heard_k,
                       std::span<const TaskId> done) {
   const RobotId i = self_;
   bool changed = false;
-  for (TaskId t : done) changed = mark_done(t) || changed;
+  if (std::is_sorted(done.begin(), done.end())) {
+    mark_done_sorted(done, changed);
+  } else {
+    for (TaskId t : done) changed = mark_done(t) || changed;
+  }
   auto sk = [&](RobotId m) {
     const auto x = static_cast<std::size_t>(m.value);
     return m.value >= 0 && x < heard_k.size() ? heard_k[x] : kNever;
   };
   auto si = [&](RobotId m) { return heard(m); };
 
+  // one task's entry e against the sender's (Choi, Brunet and How 2009, Table 1: sender k,
+  // receiver i)
   enum class Action { Leave, Update, Reset };
-  for (const CbbaBid& b : bids) {
-    if (is_done(b.task.id)) continue;
-    learn(b.task);
-    Entry* e = find(b.task.id);
+  auto consensus = [&](Entry& entry, const CbbaBid& b) {
+    Entry* e = &entry;
     const RobotId zk = b.winner;
     const RobotId zi = e->winner;
     const double yk = b.bid;
     const double yi = e->bid;
     Action a = Action::Leave;
-    // Choi, Brunet and How 2009, Table 1: sender k, receiver i
     if (zk == k) {
       if (zi == i) a = beats(yk, zk, yi, zi) ? Action::Update : Action::Leave;
       else if (zi == k || nobody(zi)) a = Action::Update;
@@ -241,6 +296,42 @@ bool CbbaState::merge(RobotId k, std::span<const CbbaBid> bids, std::span<const 
       e->winner = kNobody;
       e->bid = 0.0;
       changed = true;
+    }
+  };
+  if (ids_ascending(bids)) {
+    // both lists by task id: one pass over them together. An entry that already agrees with the
+    // sender's (same winner, same bid) stays as it is under every rule of the table (each rule
+    // leaves it or updates it to the sender's values), whatever the timestamps say.
+    // (A task it knows done has no entry, so the done set is looked at only for the others.)
+    fresh_entries_.clear();
+    std::size_t d = 0, x = 0;
+    for (const CbbaBid& b : bids) {
+      const TaskId t = b.task.id;
+      while (x < entries_.size() && entries_[x].task.id < t) ++x;
+      if (x < entries_.size() && entries_[x].task.id == t) {
+        Entry& e = entries_[x];
+        if (e.winner == b.winner && e.bid == b.bid) continue;
+        consensus(e, b);
+        continue;
+      }
+      while (d < done_.size() && done_[d] < t) ++d;
+      if (d < done_.size() && done_[d] == t) continue;
+      // a task it had not heard of (as learn)
+      fresh_entries_.push_back(new_entry(b.task));
+      consensus(fresh_entries_.back(), b);
+    }
+    if (!fresh_entries_.empty()) {
+      stale_ = true;
+      const std::size_t old = entries_.size();
+      entries_.insert(entries_.end(), fresh_entries_.begin(), fresh_entries_.end());
+      std::inplace_merge(entries_.begin(), entries_.begin() + static_cast<std::ptrdiff_t>(old), entries_.end(),
+                         [](const Entry& a, const Entry& b) { return a.task.id < b.task.id; });
+    }
+  } else {
+    for (const CbbaBid& b : bids) {
+      if (is_done(b.task.id)) continue;
+      learn(b.task);
+      consensus(*find(b.task.id), b);
     }
   }
   // the timestamps: the newest of its own and the sender's (the sender's own is its send time)
@@ -376,9 +467,22 @@ class CbbaAgent final : public RobotAgent {
         if (m.from.party != Party::Robot) break;
         Inbound in;
         in.from = m.from.robot;
-        in.bids.assign(m.bids.begin(), m.bids.end());
-        in.heard.assign(m.heard.begin(), m.heard.end());
-        in.done.assign(m.done.begin(), m.done.end());
+        if (m.lists_owner != nullptr) {
+          // the sender's lists stay as they are while held: no copy
+          in.owner = m.lists_owner;
+          in.bids = m.bids;
+          in.heard = m.heard;
+          in.done = m.done;
+        } else {
+          auto copy = std::make_shared<Lists>();
+          copy->bids.assign(m.bids.begin(), m.bids.end());
+          copy->heard.assign(m.heard.begin(), m.heard.end());
+          copy->done.assign(m.done.begin(), m.done.end());
+          in.bids = copy->bids;
+          in.heard = copy->heard;
+          in.done = copy->done;
+          in.owner = std::move(copy);
+        }
         inbox_.push_back(std::move(in));
         break;
       }
@@ -416,14 +520,17 @@ class CbbaAgent final : public RobotAgent {
     last_neighbours_.assign(self.neighbours.begin(), self.neighbours.end());
     if (!dirty_ && !newcomer) return;
     dirty_ = false;
-    state_.lists(now, bids_, heard_, done_);
+    // a fresh buffer unless nobody holds the last one any more
+    if (sent_ == nullptr || sent_.use_count() > 1) sent_ = std::make_shared<Lists>();
+    state_.lists(now, sent_->bids, sent_->heard, sent_->done);
     Message m;
     m.type = MessageType::CbbaBids;
     m.from = Address::of(config_.id);
     m.to = Address::all_robots();
-    m.bids = bids_;
-    m.heard = heard_;
-    m.done = done_;
+    m.bids = sent_->bids;
+    m.heard = sent_->heard;
+    m.done = sent_->done;
+    m.lists_owner = sent_;
     out.send(m);
   }
 
@@ -448,11 +555,17 @@ class CbbaAgent final : public RobotAgent {
   std::vector<TaskInfo> known_tasks() const override { return state_.known(); }
 
  private:
-  struct Inbound {
-    RobotId from;
+  struct Lists {
     std::vector<CbbaBid> bids;
     std::vector<double> heard;
     std::vector<TaskId> done;
+  };
+  struct Inbound {
+    RobotId from;
+    std::shared_ptr<const void> owner;  // what the spans point to
+    std::span<const CbbaBid> bids;
+    std::span<const double> heard;
+    std::span<const TaskId> done;
   };
   Message make(MessageType type, Address to, const TaskInfo& task) const {
     return make_message(type, Address::of(config_.id), to, task);
@@ -463,10 +576,8 @@ class CbbaAgent final : public RobotAgent {
   std::vector<Inbound> inbox_;          // cbba_bids received since its last decision
   bool dirty_ = false;                  // a winner or bid changed since it last sent
   std::vector<RobotId> last_neighbours_;  // within range at its last decision, by id
-  // the lists of its last cbba_bids (the message's spans point here until delivered)
-  std::vector<CbbaBid> bids_;
-  std::vector<double> heard_;
-  std::vector<TaskId> done_;
+  // the lists of its last cbba_bids (the message's spans point here; receivers share it)
+  std::shared_ptr<Lists> sent_;
 };
 
 }  // namespace

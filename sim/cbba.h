@@ -141,6 +141,10 @@ class CbbaState {
   const Entry* find(TaskId task) const;
   double heard(RobotId robot) const;
   bool is_done(TaskId task) const;
+  // a task just heard of: no winner, its reward R_ij
+  Entry new_entry(const TaskInfo& task) const;
+  // mark_done on each of a list by id, in order; changed is set if a claim of others' changed
+  void mark_done_sorted(std::span<const TaskId> done, bool& changed);
   // releases bundle_[n..] ; the ones after n reset to no winner
   void release_from(std::size_t n);
   // the end of a path along the bundle: where it is, the cycle it gets there, the distance
@@ -166,6 +170,9 @@ class CbbaState {
   std::vector<double> heard_;    // by robot id; -infinity: never
   std::vector<TaskId> done_;     // by id
   bool stale_ = true;            // something it knows changed since the last build
+  // scratch of merge
+  std::vector<TaskId> fresh_done_;
+  std::vector<Entry> fresh_entries_;
 };
 
 // Synchronous CBBA over a fixed graph, for tests and studies: each round every robot runs phase

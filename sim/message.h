@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <string_view>
 
@@ -92,6 +93,9 @@ struct Message {
   std::span<const double> heard;       // heard[k]: the latest cycle of information from robot k
                                        //   (-infinity: none), indexed by RobotId::value
   std::span<const TaskId> done;        // the tasks it knows completed, by id
+  // CbbaBids, optional: owns what the three spans point to, immutable; a receiver holding it may
+  // keep the spans instead of copying them
+  std::shared_ptr<const void> lists_owner;
 };
 
 // a message of `type` about `task` (the other fields at their defaults)
