@@ -372,9 +372,9 @@ class ContractNetAgent final : public RobotAgent {
         Call* call = find_call(m.task.id);
         if (call == nullptr) {
           const StaticUtility::Entry e = static_.get(m.task.required, m.task.priority);
-          auto it = std::lower_bound(calls_.begin(), calls_.end(), m.task.id,
-                                     [](const Call& k, TaskId t) { return k.known.info.id < t; });
-          calls_.insert(it, Call{Known{m.task, e.value, e.suitable}, m.deadline, false, 0});
+          const auto at = std::lower_bound(call_ids_.begin(), call_ids_.end(), m.task.id) - call_ids_.begin();
+          calls_.insert(calls_.begin() + at, Call{Known{m.task, e.value, e.suitable}, m.deadline, false, 0});
+          call_ids_.insert(call_ids_.begin() + at, m.task.id);
         } else {
           call->deadline = m.deadline;
           call->bid = false;
@@ -465,10 +465,14 @@ class ContractNetAgent final : public RobotAgent {
           c.bid = true;
         }
       }
-      if (keep != i) calls_[keep] = c;
+      if (keep != i) {
+        calls_[keep] = c;
+        call_ids_[keep] = call_ids_[i];
+      }
       ++keep;
     }
     calls_.resize(keep);
+    call_ids_.resize(keep);
   }
 
   std::optional<TaskId> target() const override {
@@ -507,12 +511,15 @@ class ContractNetAgent final : public RobotAgent {
     return m;
   }
   Call* find_call(TaskId id) {
-    auto it = std::lower_bound(calls_.begin(), calls_.end(), id,
-                               [](const Call& k, TaskId t) { return k.known.info.id < t; });
-    return (it != calls_.end() && it->known.info.id == id) ? &*it : nullptr;
+    // by the ids alone: a search that stays within a few cache lines
+    auto it = std::lower_bound(call_ids_.begin(), call_ids_.end(), id);
+    return (it != call_ids_.end() && *it == id) ? &calls_[static_cast<std::size_t>(it - call_ids_.begin())] : nullptr;
   }
   void erase_call(TaskId id) {
-    std::erase_if(calls_, [&](const Call& c) { return c.known.info.id == id; });
+    auto it = std::lower_bound(call_ids_.begin(), call_ids_.end(), id);
+    if (it == call_ids_.end() || *it != id) return;
+    calls_.erase(calls_.begin() + (it - call_ids_.begin()));
+    call_ids_.erase(it);
   }
   void drop_own(TaskId id) {
     std::erase_if(own_, [&](const Known& k) { return k.info.id == id; });
@@ -521,6 +528,7 @@ class ContractNetAgent final : public RobotAgent {
   AgentConfig config_;
   StaticUtility static_;
   std::vector<Call> calls_;            // open auctions it heard of, by task id
+  std::vector<TaskId> call_ids_;       // calls_[k].known.info.id, for the searches
   std::vector<Known> own_;             // tasks transmitted to it and kept (private option)
   std::optional<TaskInfo> target_;     // the task begun
   std::optional<TaskInfo> pending_;    // accepted this cycle, waiting for begin
