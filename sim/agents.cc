@@ -79,7 +79,8 @@ class StaticUtility {
 struct Known {
   TaskInfo info;
   double static_u = 0.0;
-  bool suitable = false;
+  bool suitable = false;  // false also when gone
+  bool gone = false;      // forgotten, not yet compacted away: every scan skips it as unsuitable
 };
 
 bool eligible_distance(const UtilityModel& m, double d, double energy) { return d <= m.d_max() && d <= energy; }
@@ -145,7 +146,9 @@ class BroadcastAgent : public RobotAgent {
   std::vector<TaskInfo> known_tasks() const override {
     std::vector<TaskInfo> out;
     out.reserve(known_.size());
-    for (const Known& k : known_) out.push_back(k.info);
+    for (const Known& k : known_) {
+      if (!k.gone) out.push_back(k.info);
+    }
     return out;
   }
 
@@ -165,7 +168,7 @@ class BroadcastAgent : public RobotAgent {
   std::optional<std::ptrdiff_t> index_of_task(TaskId id) const {
     auto it = std::lower_bound(known_.begin(), known_.end(), id,
                                [](const Known& k, TaskId t) { return k.info.id < t; });
-    if (it == known_.end() || it->info.id != id) return std::nullopt;
+    if (it == known_.end() || it->info.id != id || it->gone) return std::nullopt;
     return it - known_.begin();
   }
   std::optional<std::ptrdiff_t> target_index() const { return target_ ? index_of_task(*target_) : std::nullopt; }
@@ -173,19 +176,38 @@ class BroadcastAgent : public RobotAgent {
   void learn(const TaskInfo& task) {
     auto it = std::lower_bound(known_.begin(), known_.end(), task.id,
                                [](const Known& k, TaskId t) { return k.info.id < t; });
-    if (it != known_.end() && it->info.id == task.id) return;
+    if (it != known_.end() && it->info.id == task.id && !it->gone) return;
     const StaticUtility::Entry e = static_.get(task.required, task.priority);
-    known_.insert(it, Known{task, e.value, e.suitable});
+    if (it != known_.end() && it->info.id == task.id) {
+      // forgotten and heard of again: back in its place
+      *it = Known{task, e.value, e.suitable, false};
+      --gone_;
+      return;
+    }
+    known_.insert(it, Known{task, e.value, e.suitable, false});
   }
 
+  // Erasing from the middle of known_ moved the rest of it at every completion heard (quadratic in
+  // the tasks); a forgotten task is marked gone instead, and the gone ones are compacted away once
+  // they are an eighth of the list. The order of the others, which every scan follows, is unchanged.
   void forget(TaskId id) {
-    if (auto i = index_of_task(id)) known_.erase(known_.begin() + *i);
+    if (auto i = index_of_task(id)) {
+      Known& k = known_[static_cast<std::size_t>(*i)];
+      k.gone = true;
+      k.suitable = false;
+      ++gone_;
+      if (gone_ * 8 > known_.size()) {
+        std::erase_if(known_, [](const Known& x) { return x.gone; });
+        gone_ = 0;
+      }
+    }
     if (target_ && *target_ == id) target_.reset();
   }
 
   AgentConfig config_;
   StaticUtility static_;
-  std::vector<Known> known_;  // sorted by id
+  std::vector<Known> known_;  // sorted by id; some may be gone (see forget)
+  std::size_t gone_ = 0;      // how many of known_ are gone
   std::optional<TaskId> target_;
 };
 
@@ -373,7 +395,7 @@ class ContractNetAgent final : public RobotAgent {
         if (call == nullptr) {
           const StaticUtility::Entry e = static_.get(m.task.required, m.task.priority);
           const auto at = std::lower_bound(call_ids_.begin(), call_ids_.end(), m.task.id) - call_ids_.begin();
-          calls_.insert(calls_.begin() + at, Call{Known{m.task, e.value, e.suitable}, m.deadline, false, 0});
+          calls_.insert(calls_.begin() + at, Call{Known{m.task, e.value, e.suitable, false}, m.deadline, false, 0});
           call_ids_.insert(call_ids_.begin() + at, m.task.id);
         } else {
           call->deadline = m.deadline;
@@ -402,7 +424,7 @@ class ContractNetAgent final : public RobotAgent {
       case MessageType::TaskTransmit:
         if (config_.keep_transmitted) {
           const StaticUtility::Entry e = static_.get(m.task.required, m.task.priority);
-          own_.push_back(Known{m.task, e.value, e.suitable});
+          own_.push_back(Known{m.task, e.value, e.suitable, false});
         } else {
           out.send(make(MessageType::TaskRelay, Address::contractor(), m.task));
         }
