@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "app/allocator_flags.h"
@@ -55,6 +56,7 @@ struct BenchArgs {
   std::string scenarios;
   std::string shard = "0/1";
   std::string format = "md";  // what goes to standard output: md tables, csv runs, json aggregates
+  std::optional<double> appear_window;  // --appear-window (empty: the generator's default)
   SimSetupFlags setting;  // --config, --set, --normalize-weights and the run options
   bool no_progress = false;
   bool quiet = false;
@@ -80,6 +82,7 @@ void run_bench_command(const BenchArgs& a, const GlobalOptions& global) {
   opts.scenarios_per_set = a.count;
   opts.seed = a.seed;
   opts.scenarios_dir = a.scenarios;
+  if (a.appear_window) opts.appear_window = *a.appear_window;
   const SimSetupFlags& setting = a.setting;
   if (!setting.config.empty()) {
     std::ostringstream dropped;  // --quiet: no notes
@@ -176,6 +179,8 @@ void add_bench_commands(CLI::App& root, const GlobalOptions& global) {
   gen->add_option("--count", gen_args->flags.count, "scenarios per (tasks, robots) set")->default_val(50)->check(CLI::Range(1, 999999));
   gen->add_option("--seed", gen_args->flags.seed, "base seed")->default_val(1);
   gen->add_option("--area", gen_args->flags.area, "area WIDTHxHEIGHT (default 800x600)");
+  gen->add_option("--appear-window", gen_args->flags.appear_window,
+                  "tasks appear uniformly in [0, W) cycles (default 2500); the same draws, the appear times scaled");
   gen->add_option("--out", gen_args->out, "output folder (default: the current folder)");
   gen->add_flag("--quiet", gen_args->quiet, "print nothing (errors aside)");
   gen->callback([gen_args, &global] { run_generate(*gen_args, global); });
@@ -205,6 +210,9 @@ void add_bench_commands(CLI::App& root, const GlobalOptions& global) {
   bench->add_option("--out", bench_args->out, "output folder (default: bench-SUITE); rerun the same command to resume");
   bench->add_option("--scenarios", bench_args->scenarios, "read the scenarios of DIR/manifest.csv instead of generating")
       ->check(CLI::ExistingDirectory);
+  bench->add_option("--appear-window", bench_args->appear_window,
+                    "generated tasks appear uniformly in [0, W) cycles (default 2500; the same draws, the appear "
+                    "times scaled)");
   bench->add_option("--shard", bench_args->shard, "run slice i of N (0-based), e.g. 0/4; combine with `dta merge`");
   bench->add_option("--format", bench_args->format,
                     "standard output: md (the tables, default), csv (runs.csv) or json (aggregates.json); with csv "
@@ -231,8 +239,9 @@ void add_bench_commands(CLI::App& root, const GlobalOptions& global) {
   repro->add_option("--study", rep->study, "the study's numbers (default: DATA_DIR/study/results.json)")
       ->check(CLI::ExistingFile);
   repro->add_flag("--sensitivity", rep->spec.sensitivity,
-                  "also run the comparison suite under each changed option (horizon, CNP's auction period and "
-                  "re-auction) into OUT/sensitivity/ and add which findings move");
+                  "also run the comparison suite under each changed option (horizon, CNP's auction period, "
+                  "re-auction, re-opening and bid energy, the generator's appear window, reactivity's origin) into "
+                  "OUT/sensitivity/ and add which findings move and what stays unexplained");
   repro->add_flag("--no-progress", rep->no_progress, "no progress line, even on a terminal");
   repro->add_flag("--quiet", rep->quiet, "print only the final line, not the report");
   repro->callback([rep, &global] { run_reproduce(*rep, global); });

@@ -20,6 +20,9 @@ void add_run_option_flags(CLI::App* cmd, SimSetupFlags& setup) {
   cmd->add_flag("--private-transmissions", setup.private_transmissions,
                 "a task transmitted to a robot stays with it (default: it relays it)");
   cmd->add_flag("--no-early-stop", setup.no_early_stop, "simulate every cycle to the horizon");
+  cmd->add_option("--reactivity-from", setup.reactivity_from,
+                  "where a task's reactivity counts from: time (the time in its command, default) or cycle (the "
+                  "cycle that command ran in)");
 }
 
 SimSetup make_setup(const SimFlags& f) { return make_setup(f, std::cerr); }

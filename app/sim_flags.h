@@ -18,7 +18,7 @@ struct SimFlags {
 
 void add_sim_flags(CLI::App* cmd, SimFlags& f);
 // the run options alone: --max-cycles, --endurance, --message-loss, --private-transmissions,
-// --no-early-stop (part of add_sim_flags; `dta bench` adds them beside its own setting flags)
+// --no-early-stop, --reactivity-from (part of add_sim_flags; `dta bench` adds them beside its own setting flags)
 void add_run_option_flags(CLI::App* cmd, SimSetupFlags& f);
 
 // the configuration, then --set, --normalize-weights and the flags (sim/sim_setup.h), validated;

@@ -5,13 +5,16 @@
 #include <cstdio>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <map>
 #include <optional>
 #include <vector>
 
 #include "benchmarks/harness.h"
+#include "benchmarks/result_schema.h"
 #include "benchmarks/suites.h"
 #include "model/error.h"
 #include "model/file_io.h"
+#include "sim/stats.h"
 
 namespace dta {
 
@@ -349,26 +352,191 @@ std::string sensitivity_markdown(const SuiteAggregates& base, const std::vector<
   return md + "\n";
 }
 
+// Paired differences UF - RS and UF - CNP over the comparison suite's runs.csv: the same
+// scenario run by both allocators, the difference of a metric where both define it, its mean and
+// 95% Student t interval per family (docs/model.md#metrics). The study gives means only, so the
+// pairs say whether our orderings are certain, not whether they match its.
+std::string paired_markdown(const std::string& runs_csv) {
+  const std::string where = "comparison/runs.csv";
+  std::vector<std::string> lines;
+  for (std::size_t at = 0; at < runs_csv.size();) {
+    const std::size_t end = std::min(runs_csv.find('\n', at), runs_csv.size());
+    if (end > at) lines.push_back(runs_csv.substr(at, end - at));
+    at = end + 1;
+  }
+  if (lines.empty()) throw Error(where + ": empty");
+  const std::vector<std::string> header = split_csv_line(lines[0], where + ":1");
+  auto column = [&](const std::string& name) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    if (it == header.end()) throw Error(where + ":1: no column '" + name + "'");
+    return static_cast<std::size_t>(it - header.begin());
+  };
+  const std::size_t c_family = column("family"), c_tasks = column("tasks"), c_robots = column("robots"),
+                    c_index = column("index"), c_variant = column("variant");
+  struct PairedMetric {
+    const char* name;
+    const char* label;
+    int decimals;
+  };
+  const PairedMetric metrics[] = {{"pct_complete", "% tasks complete", 2},
+                                  {"distance_per_task", "distance per completed task", 1},
+                                  {"reactivity", "reactivity (cycles)", 1},
+                                  {"fairness", "fairness", 3}};
+  std::vector<std::size_t> c_metric;
+  for (const PairedMetric& m : metrics) c_metric.push_back(column(m.name));
+  // (family, tasks, robots, index) -> variant -> values (nullopt: undefined)
+  using Values = std::vector<std::optional<double>>;
+  std::map<std::string, std::map<std::string, Values>> by_scenario;
+  std::vector<std::string> families;
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    const std::string at = where + ":" + std::to_string(i + 1);
+    const std::vector<std::string> f = split_csv_line(lines[i], at);
+    if (f.size() != header.size()) throw Error(at + ": " + std::to_string(f.size()) + " fields, the header has " +
+                                               std::to_string(header.size()));
+    if (std::find(families.begin(), families.end(), f[c_family]) == families.end()) families.push_back(f[c_family]);
+    Values v;
+    for (std::size_t c : c_metric) {
+      if (f[c].empty()) {
+        v.push_back(std::nullopt);
+        continue;
+      }
+      try {
+        v.push_back(std::stod(f[c]));
+      } catch (const std::exception&) {
+        throw Error(at + ": column " + header[c] + ": not a number: '" + f[c] + "'");
+      }
+    }
+    by_scenario[f[c_family] + "," + f[c_tasks] + "," + f[c_robots] + "," + f[c_index]][f[c_variant]] = std::move(v);
+  }
+  std::string md = "## Paired differences\n\n";
+  md += "The comparison suite runs every scenario with each allocator, so the allocators can be compared scenario by "
+        "scenario: each cell is the mean of UF's value minus the other's over the scenarios where both define the "
+        "metric, with its 95% Student t interval and the number of pairs. An interval that excludes 0 makes the "
+        "sign of the difference certain at that level.\n\n";
+  md += "| difference | metric";
+  for (const std::string& fam : families) md += " | " + fam;
+  md += " |\n|---|---";
+  for (std::size_t i = 0; i < families.size(); ++i) md += "|---";
+  md += "|\n";
+  for (const char* other : {"RS", "CNP"}) {
+    for (std::size_t m = 0; m < std::size(metrics); ++m) {
+      md += std::string("| UF - ") + other + " | " + metrics[m].label;
+      for (const std::string& fam : families) {
+        std::vector<double> diffs;
+        for (const auto& [key, variants] : by_scenario) {
+          if (key.compare(0, fam.size() + 1, fam + ",") != 0) continue;
+          const auto uf = variants.find("UF"), x = variants.find(other);
+          if (uf == variants.end() || x == variants.end() || !uf->second[m] || !x->second[m]) continue;
+          diffs.push_back(*uf->second[m] - *x->second[m]);
+        }
+        const Summary sm = summarize(diffs);
+        const int d = metrics[m].decimals;
+        if (!sm.mean) {
+          md += " | (no pair)";
+        } else if (!sm.ci_half) {
+          md += " | " + fixed(*sm.mean, d) + " (one pair)";
+        } else {
+          md += " | " + fixed(*sm.mean, d) + " (" + fixed(*sm.ci_low(), d) + " .. " + fixed(*sm.ci_high(), d) + "; " +
+                std::to_string(sm.count) + ")";
+        }
+      }
+      md += " |\n";
+    }
+  }
+  return md + "\n";
+}
+
+// For each allocator and metric of Tables 5.4-5.7: the study's value (the mean of its four
+// family tables), our pooled default, and the setting of the sensitivity study whose pooled mean
+// comes closest. A study value outside even that setting's 95% interval is a difference these
+// options do not explain.
+std::string unexplained_markdown(const std::vector<StudyTable>& tables, const SuiteAggregates& base,
+                                 const std::vector<SensitivityRun>& runs) {
+  std::vector<SuiteAggregates> aggs;
+  for (const SensitivityRun& r : runs) aggs.emplace_back("sensitivity/" + r.name, r.aggregates_json);
+  std::string md = "## What the options leave unexplained\n\n";
+  md += "For each allocator and metric of Tables 5.4-5.7 (communications aside: they are counted differently): the "
+        "study's value as the mean of its four family tables, our pooled mean under the default options, and the "
+        "setting of the sensitivity study that comes closest to the study, with its 95% interval. Where the study's "
+        "value lies outside even that interval, none of the options tried explains the difference.\n\n";
+  md += "| allocator | metric | study | default | closest setting | its mean | its 95% CI | explained |\n";
+  md += "|---|---|---:|---:|---|---:|---|---|\n";
+  int unexplained = 0, rows = 0;
+  for (const char* variant : {"UF", "RS", "CNP"}) {
+    for (const char* metric : {"reactivity", "pct_complete", "distance_per_task", "fairness"}) {
+      double sum = 0.0;
+      int n = 0;
+      for (const StudyTable& t : tables) {
+        if (t.suite != "comparison") continue;
+        const auto mi = std::find(t.metrics.begin(), t.metrics.end(), metric);
+        if (mi == t.metrics.end()) continue;
+        for (const auto& [v, values] : t.rows) {
+          if (v != variant) continue;
+          sum += values[static_cast<std::size_t>(mi - t.metrics.begin())];
+          ++n;
+        }
+      }
+      if (n == 0) continue;
+      const double study = sum / n;
+      const MetricFormat& f = metric_format(metric);
+      const Cell def = base.cell("", variant, metric);
+      std::string best_name = "default";
+      Cell best = def;
+      for (std::size_t i = 0; i < aggs.size(); ++i) {
+        const Cell c = aggs[i].cell("", variant, metric);
+        if (std::abs(c.mean - study) < std::abs(best.mean - study)) {
+          best = c;
+          best_name = runs[i].name;
+        }
+      }
+      const bool inside = best.low && best.high && *best.low <= study && study <= *best.high;
+      ++rows;
+      if (!inside) ++unexplained;
+      const int d = f.decimals;
+      md += std::string("| ") + variant + " | " + f.label + " | " + fixed(study, d) + " | " + fixed(def.mean, d) +
+            " | " + best_name + " | " + fixed(best.mean, d) + " | " +
+            (best.low && best.high ? fixed(*best.low, d) + " .. " + fixed(*best.high, d) : "(one run)") + " | " +
+            (inside ? "yes" : "no") + " |\n";
+    }
+  }
+  md += "\n" + std::to_string(unexplained) + " of " + std::to_string(rows) +
+        " differences stay unexplained by the options tried.\n\n";
+  return md;
+}
+
 // the options the sensitivity study changes, one at a time
 struct SensitivityOption {
   const char* name;
   const char* what;
-  void (*apply)(SimOptions&);
+  void (*apply)(SuiteRunOptions&);
 };
 const SensitivityOption kSensitivity[] = {
-    {"horizon 5000", "the horizon: 5,000 cycles instead of 10,000", [](SimOptions& o) { o.max_cycles = 5000; }},
-    {"horizon 20000", "the horizon: 20,000 cycles", [](SimOptions& o) { o.max_cycles = 20000; }},
-    {"auction 1", "CNP's auctions stay open 1 cycle instead of 10", [](SimOptions& o) { o.cnp_auction_period = 1; }},
-    {"auction 50", "CNP's auctions stay open 50 cycles", [](SimOptions& o) { o.cnp_auction_period = 50; }},
+    {"horizon 5000", "the horizon: 5,000 cycles instead of 10,000", [](SuiteRunOptions& o) { o.sim.max_cycles = 5000; }},
+    {"horizon 20000", "the horizon: 20,000 cycles", [](SuiteRunOptions& o) { o.sim.max_cycles = 20000; }},
+    {"auction 1", "CNP's auctions stay open 1 cycle instead of 10",
+     [](SuiteRunOptions& o) { o.sim.cnp_auction_period = 1; }},
+    {"auction 50", "CNP's auctions stay open 50 cycles", [](SuiteRunOptions& o) { o.sim.cnp_auction_period = 50; }},
     {"re-auction 200", "CNP's contractor re-auctions a task not completed 200 cycles after its award (off in the study)",
-     [](SimOptions& o) { o.cnp_completion_timeout = 200; }},
+     [](SuiteRunOptions& o) { o.sim.cnp_completion_timeout = 200; }},
+    {"no re-opening", "CNP gives a task up when nobody takes it at its first close (it opens again until the horizon "
+                      "by default)",
+     [](SuiteRunOptions& o) { o.sim.cnp_reopen_limit = 0; }},
+    {"re-open 3", "CNP opens an auction nobody took at most 3 more times",
+     [](SuiteRunOptions& o) { o.sim.cnp_reopen_limit = 3; }},
+    {"bids ignore energy", "CNP's robots bid on tasks beyond their remaining energy (and stop on the way)",
+     [](SuiteRunOptions& o) { o.sim.cnp_energy_check = false; }},
+    {"appear 1000", "generated tasks appear in [0, 1000) cycles instead of [0, 2500)",
+     [](SuiteRunOptions& o) { o.appear_window = 1000; }},
+    {"appear 5000", "generated tasks appear in [0, 5000) cycles", [](SuiteRunOptions& o) { o.appear_window = 5000; }},
+    {"reactivity from cycle", "reactivity counts from the cycle a task's command ran in, not its time",
+     [](SuiteRunOptions& o) { o.sim.reactivity_from = ReactivityOrigin::AppearCycle; }},
 };
 
 }  // namespace
 
 std::string reproduction_report(const std::string& study_json, const std::string& study_name,
                                 const std::map<std::string, std::string>& aggregates, const std::string& command,
-                                const std::vector<SensitivityRun>& sensitivity) {
+                                const std::vector<SensitivityRun>& sensitivity, const std::string& comparison_runs_csv) {
   std::string source;
   const std::vector<StudyTable> tables = read_study(study_json, study_name, source);
   std::map<std::string, SuiteAggregates> suites;
@@ -384,7 +552,11 @@ std::string reproduction_report(const std::string& study_json, const std::string
         "recipient (docs/model.md#messages), which is not the study's count, so that row compares "
         "orders of magnitude only.\n\n";
   md += findings_markdown(suites);
-  if (!sensitivity.empty()) md += sensitivity_markdown(suites.at("comparison"), sensitivity);
+  if (!comparison_runs_csv.empty()) md += paired_markdown(comparison_runs_csv);
+  if (!sensitivity.empty()) {
+    md += sensitivity_markdown(suites.at("comparison"), sensitivity);
+    md += unexplained_markdown(tables, suites.at("comparison"), sensitivity);
+  }
   for (const StudyTable& t : tables) {
     const auto it = suites.find(t.suite);
     if (it == suites.end()) throw Error(study_name + ": table " + t.id + " names the suite '" + t.suite + "'");
@@ -399,30 +571,36 @@ std::string run_reproduction(const ReproductionSpec& spec, const CapabilityData&
   std::string source;
   read_study(study_json, study_name, source);
   make_output_folder(spec.out_dir);
-  auto run_suite = [&](const std::string& name, const std::string& dir, void (*change)(SimOptions&)) {
+  auto run_suite = [&](const std::string& name, const std::string& dir, void (*change)(SuiteRunOptions&)) {
     const SuiteDef& suite = find_suite(name);
     SuiteRunOptions opts;
     opts.scenarios_per_set = spec.scenarios_per_set;
     opts.seed = spec.seed;
-    if (change != nullptr) change(opts.sim);
+    if (change != nullptr) change(opts);
     HarnessOptions h;
     h.threads = spec.threads;
     h.progress = spec.progress;
     h.out_dir = dir;
-    return run_bench(make_plan(suite, opts), data, make_runner(suite, opts, data), h).outputs.aggregates_json;
+    return run_bench(make_plan(suite, opts), data, make_runner(suite, opts, data), h).outputs;
   };
   std::map<std::string, std::string> aggregates;
-  for (const char* name : kReproductionSuites) aggregates.emplace(name, run_suite(name, spec.out_dir + "/" + name, nullptr));
+  std::string comparison_runs;
+  for (const char* name : kReproductionSuites) {
+    BenchOutputs out = run_suite(name, spec.out_dir + "/" + name, nullptr);
+    if (std::string(name) == "comparison") comparison_runs = std::move(out.runs_csv);
+    aggregates.emplace(name, std::move(out.aggregates_json));
+  }
   std::vector<SensitivityRun> sensitivity;
   if (spec.sensitivity) {
     make_output_folder(spec.out_dir + "/sensitivity");
     for (const SensitivityOption& o : kSensitivity) {
       std::string dir = o.name;
       std::replace(dir.begin(), dir.end(), ' ', '-');
-      sensitivity.push_back({o.name, o.what, run_suite("comparison", spec.out_dir + "/sensitivity/" + dir, o.apply)});
+      sensitivity.push_back(
+          {o.name, o.what, run_suite("comparison", spec.out_dir + "/sensitivity/" + dir, o.apply).aggregates_json});
     }
   }
-  const std::string md = reproduction_report(study_json, study_name, aggregates, command, sensitivity);
+  const std::string md = reproduction_report(study_json, study_name, aggregates, command, sensitivity, comparison_runs);
   write_file_atomically(spec.out_dir + "/reproduction.md", md);
   return md;
 }

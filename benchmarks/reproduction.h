@@ -7,8 +7,9 @@
 // run_reproduction runs the four suites behind the study's tables (comparison, knapsack,
 // weights, proximity) through the resumable harness into OUT/SUITE (and with `sensitivity` the
 // comparison suite under each changed option into OUT/sensitivity/NAME), then builds the report
-// from their aggregates.json alone (reproduction_report), so the report of a finished folder
-// is a pure function of those files and the study's numbers (data/study/results.json).
+// from their aggregates.json and the comparison suite's runs.csv (reproduction_report), so the
+// report of a finished folder is a pure function of those files and the study's numbers
+// (data/study/results.json).
 //
 // A table row puts the study's value beside our mean and its 95% Student t interval; a finding
 // is checked family by family: "reproduced" when it holds in every family it concerns,
@@ -48,10 +49,13 @@ inline const char* const kReproductionSuites[] = {"comparison", "knapsack", "wei
 // printed as the line that reproduces it. Throws dta::Error naming the file and the field on a
 // malformed input or a missing suite, family, variant or metric.
 // With `sensitivity`, a section shows in how many families each finding of Tables 5.4-5.7 holds
-// under each changed option, and the pooled means behind them.
+// under each changed option, the pooled means behind them, and which of the study's values even
+// the closest setting leaves outside its 95% interval. With the comparison suite's runs.csv
+// text, a section gives the paired differences UF - RS and UF - CNP per family.
 std::string reproduction_report(const std::string& study_json, const std::string& study_name,
                                 const std::map<std::string, std::string>& aggregates, const std::string& command,
-                                const std::vector<SensitivityRun>& sensitivity = {});
+                                const std::vector<SensitivityRun>& sensitivity = {},
+                                const std::string& comparison_runs_csv = "");
 
 // Checks the study's numbers, runs (or resumes) the suites, writes OUT/reproduction.md
 // atomically and returns its text.

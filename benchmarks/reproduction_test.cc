@@ -138,14 +138,67 @@ TEST(Reproduction, SensitivityCountsTheFamiliesOfEachFinding) {
     changed.set(f, "CNP", "pct_complete", 40);
   }
   changed.set("", "CNP", "messages", 5000);
+  changed.set("", "UF", "pct_complete", 64);
   const std::vector<SensitivityRun> runs = {{"horizon 5000", "the horizon", changed.text()}};
   const std::string md = reproduction_report(study_text(), "data/study/results.json", in.texts(), "x", runs);
   EXPECT_NE(md.find("## Sensitivity"), std::string::npos);
   EXPECT_NE(md.find("| horizon 5000 | the horizon |"), std::string::npos);
   EXPECT_NE(md.find("| % tasks complete: UF > RS > CNP in every family | 0 of 4 | 4 of 4 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| CNP / UF messages | 1 | 50 |"), std::string::npos) << md;
+  // the study's UF %TC is the mean of its four family tables, (79.53 + 63.12 + 50.72 + 64.01) / 4 = 64.345 (shown 64.34);
+  // the changed setting's pooled 64 +- 1 holds it, the default's 100 does not
+  EXPECT_NE(md.find("## What the options leave unexplained"), std::string::npos);
+  EXPECT_NE(md.find("| UF | % tasks complete | 64.34 | 100.00 | horizon 5000 | 64.00 | 63.00 .. 65.00 | yes |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| RS | reactivity (cycles) | 268.1 | 100.0 | default | 100.0 | 99.0 .. 101.0 | no |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("11 of 12 differences stay unexplained by the options tried."), std::string::npos) << md;
   // without runs, no section
   EXPECT_EQ(std::string::npos, reproduction_report(study_text(), "s", in.texts(), "x").find("## Sensitivity"));
+}
+
+// UF - RS and UF - CNP scenario by scenario: the mean difference, its t interval and the pairs;
+// a pair where one side leaves the metric undefined is left out
+TEST(Reproduction, PairedDifferencesPerFamily) {
+  Inputs in;
+  std::string csv = "job,family,tasks,robots,index,variant,pct_complete,distance_per_task,reactivity,fairness\n";
+  const double uf[] = {50, 60, 70}, rs[] = {40, 55, 62}, cnp[] = {50, 60, 70};
+  int job = 0;
+  for (const char* fam : {"homogeneous", "random"}) {
+    for (int i = 0; i < 3; ++i) {
+      const std::string key = std::string(fam) + ",5,2," + std::to_string(i) + ",";
+      const std::string dist = i == 0 ? "" : "100";  // RS completed nothing in scenario 0
+      csv += std::to_string(job++) + "," + key + "UF," + std::to_string(uf[i]) + ",90,10,0.5\n";
+      csv += std::to_string(job++) + "," + key + "RS," + std::to_string(rs[i]) + "," + dist + ",12,0.25\n";
+      csv += std::to_string(job++) + "," + key + "CNP," + std::to_string(cnp[i]) + ",100,10,0.5\n";
+    }
+  }
+  const std::string md = reproduction_report(study_text(), "s", in.texts(), "x", {}, csv);
+  EXPECT_NE(md.find("| difference | metric | homogeneous | random |"), std::string::npos) << md;
+  // differences 10, 5, 8: mean 7.67, sd 2.52, t(0.975, 2) = 4.303: half width 6.25, so 1.415 .. 13.918
+  EXPECT_NE(md.find("| UF - RS | % tasks complete | 7.67 (1.42 .. 13.92; 3) | 7.67 (1.42 .. 13.92; 3) |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| UF - RS | distance per completed task | -10.0 (-10.0 .. -10.0; 2) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| UF - CNP | % tasks complete | 0.00 (0.00 .. 0.00; 3) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| UF - CNP | fairness | 0.000 (0.000 .. 0.000; 3) |"), std::string::npos) << md;
+  // without the runs, no section
+  EXPECT_EQ(std::string::npos, reproduction_report(study_text(), "s", in.texts(), "x").find("## Paired"));
+  // a short row and a missing column are named
+  try {
+    reproduction_report(study_text(), "s", in.texts(), "x", {}, csv + "99,random,5,2\n");
+    FAIL() << "a short row was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("comparison/runs.csv:20: 4 fields"), std::string::npos) << e.what();
+  }
+  try {
+    reproduction_report(study_text(), "s", in.texts(), "x", {}, "job,family\n");
+    FAIL() << "a header without the metrics was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("comparison/runs.csv:1: no column 'tasks'"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Reproduction, BadInputsAreNamed) {

@@ -203,6 +203,7 @@ void add_sim_settings(const SimOptions& o, std::vector<std::pair<std::string, st
   s.emplace_back("cbba_discount", number_17g(o.cbba_discount));
   s.emplace_back("comm_range", number_17g(o.comm_range));
   s.emplace_back("central_range", number_17g(o.central_range));
+  s.emplace_back("reactivity_from", std::string(to_string(o.reactivity_from)));
   // The order above is part of every bench folder's fingerprint, so it stays; the options of
   // allocators registered since follow, in the registry's order.
   for (const AllocatorInfo& a : dta::allocators()) {
@@ -354,6 +355,14 @@ void SuiteRunOptions::validate() const {
   if (!std::isfinite(area.width) || !std::isfinite(area.height) || area.width <= 0.0 || area.height <= 0.0) {
     throw Error("area must have a finite, positive width and height");
   }
+  try {
+    check_appear_window(appear_window);
+  } catch (const Error& e) {
+    throw Error(std::string("--appear-window: ") + e.what());
+  }
+  if (!scenarios_dir.empty() && appear_window != kTaskAppearWindow) {
+    throw Error("--appear-window: applies to generated scenarios only, not to the files of --scenarios");
+  }
 }
 
 SimOptions variant_options(const SimOptions& base, const SuiteVariant& variant) {
@@ -394,6 +403,7 @@ BenchPlan make_plan(const SuiteDef& suite, const SuiteRunOptions& options) {
     for (std::size_t f = 0; f < suite.families.size(); ++f) {
       GeneratorFamily g = suite.families[f].generator;
       g.area = area;
+      g.appear_window = options.appear_window;
       meta.families.push_back({suite.families[f].name, suite.families[f].label});
       plan.generators.push_back(g);
       for (int t : suite.task_counts) {
@@ -456,6 +466,7 @@ BenchPlan make_plan(const SuiteDef& suite, const SuiteRunOptions& options) {
     plan = std::move(kept);
   }
   plan.meta.settings.emplace_back("area", number_17g(area.width) + "x" + number_17g(area.height));
+  plan.meta.settings.emplace_back("appear_window", number_17g(options.appear_window));
   add_sim_settings(options.sim, plan.meta.settings);
   if (!options.config_source.empty()) plan.meta.settings.emplace_back("config", options.config_source);
   seal_plan(plan);

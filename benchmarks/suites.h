@@ -87,6 +87,7 @@ struct SuiteRunOptions {
   std::string scenarios_dir;      // non-empty: read the scenarios listed in DIR/manifest.csv instead
   SimOptions sim;                 // base simulator options (a --config file sets them)
   Area area;                      // where generated scenarios are placed; of files without `area`
+  double appear_window = kTaskAppearWindow;  // generated tasks appear in [0, appear_window)
   std::string config_source;      // where sim came from (recorded in the settings), empty: defaults
   // throws dta::Error naming the bad field
   void validate() const;

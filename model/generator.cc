@@ -18,6 +18,7 @@
 #include <sstream>
 
 #include "model/error.h"
+#include "model/format.h"
 #include "model/lists.h"
 #include "model/random.h"
 
@@ -114,6 +115,13 @@ std::uint64_t scenario_seed(const ScenarioKey& key, std::uint64_t base_seed) {
                                  static_cast<std::uint64_t>(key.robots), static_cast<std::uint64_t>(key.index)});
 }
 
+void check_appear_window(double window) {
+  if (!(window > 0.0) || !(window <= kMaxScenarioTime)) {
+    throw Error("generator: the appear window must be a positive number of cycles up to 1e15 (got " +
+                number_g(window) + ")");
+  }
+}
+
 Scenario generate_scenario(const ScenarioKey& key, std::uint64_t base_seed, const CapabilityData& data) {
   return generate_scenario_from_seed(key, scenario_seed(key, base_seed), data);
 }
@@ -122,6 +130,7 @@ Scenario generate_scenario_from_seed(const ScenarioKey& key, std::uint64_t seed,
   if (key.tasks < 1) throw Error("generator: tasks must be >= 1 (got " + std::to_string(key.tasks) + ")");
   if (key.robots < 1) throw Error("generator: robots must be >= 1 (got " + std::to_string(key.robots) + ")");
   if (key.index < 0) throw Error("generator: index must be >= 0 (got " + std::to_string(key.index) + ")");
+  check_appear_window(key.family.appear_window);
   const GeneratorFamily& fam = key.family;
   const Area& area = fam.area;
   Rng rng(seed);
@@ -131,7 +140,7 @@ Scenario generate_scenario_from_seed(const ScenarioKey& key, std::uint64_t seed,
   // tasks, drawn in order; ids are given after sorting by appear time
   std::vector<Task> tasks(static_cast<std::size_t>(key.tasks));
   for (Task& t : tasks) {
-    t.appear_time = rng.uniform(0.0, kTaskAppearWindow);
+    t.appear_time = rng.uniform(0.0, key.family.appear_window);
     t.position = {rng.uniform(0.0, area.width), rng.uniform(0.0, area.height)};
     if (fam.mode == CapabilityMode::Single) {
       t.priority = 1;
@@ -219,6 +228,7 @@ void GeneratorOptions::validate() const {
   if (!std::isfinite(a.width) || !std::isfinite(a.height) || a.width <= 0.0 || a.height <= 0.0) {
     throw Error("generator: area must have a finite, positive width and height");
   }
+  check_appear_window(family.appear_window);
 }
 
 std::vector<ScenarioKey> scenario_keys(const GeneratorOptions& options) {
@@ -346,6 +356,14 @@ GeneratorOptions generator_options_of(const GenerateFlags& a) {
   o.family = parse_capability_mode(caps, central, a.area.empty() ? Area{} : parse_area(a.area));
   o.count = a.count;
   o.seed = a.seed;
+  if (a.appear_window) {
+    try {
+      check_appear_window(*a.appear_window);
+    } catch (const Error& e) {
+      throw Error(std::string("--appear-window: ") + e.what());
+    }
+    o.family.appear_window = *a.appear_window;
+  }
   o.validate();
   return o;
 }

@@ -18,6 +18,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -37,11 +38,18 @@ enum class CapabilityMode : std::uint8_t {
   Multi,   // robots: two distinct random capabilities; tasks: one random capability
 };
 
+// the time windows of docs/model.md#scenario-generation (cycles)
+inline constexpr double kTaskAppearWindow = 2500.0;  // tasks appear in [0, 2500) by default
+inline constexpr double kRobotEnterWindow = 500.0;   // robots enter in [0, 500)
+
 struct GeneratorFamily {
   CapabilityMode mode = CapabilityMode::Single;  // how capabilities are drawn
   Capability capability = Capability::Bomb;      // the one capability (mode Single only)
   bool central = false;                          // robots enter at the area's centre
   Area area;                                     // where tasks and robots are placed
+  double appear_window = kTaskAppearWindow;      // tasks appear uniformly in [0, appear_window)
+                                                 //   (not in the name: the draws are the same,
+                                                 //   the appear times scaled)
   // the family's name in file names and manifests: "bomb", "infra_red", "any", "multi",
   // with "_central" appended when central ("any_central")
   std::string name() const;
@@ -54,9 +62,8 @@ struct GeneratorFamily {
 // throws dta::Error listing the valid values.
 GeneratorFamily parse_capability_mode(std::string_view text, bool central, Area area = {});
 
-// the time windows of docs/model.md#scenario-generation (cycles)
-inline constexpr double kTaskAppearWindow = 2500.0;  // tasks appear in [0, 2500)
-inline constexpr double kRobotEnterWindow = 500.0;   // robots enter in [0, 500)
+// throws dta::Error unless 0 < window <= kMaxScenarioTime
+void check_appear_window(double window);
 
 // One scenario of a set.
 struct ScenarioKey {
@@ -100,6 +107,7 @@ struct GenerateFlags {
   int count = 50;
   std::uint64_t seed = 1;
   std::string area;  // WIDTHxHEIGHT, empty: 800x600
+  std::optional<double> appear_window;  // cycles; empty: kTaskAppearWindow
 };
 
 // the generator options the flags give, validated; throws dta::Error naming the form or flag

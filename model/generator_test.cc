@@ -107,6 +107,42 @@ TEST(Generator, SameKeySameScenarioOtherIndexOther) {
   EXPECT_NE(scenario_seed(k, 9), scenario_seed(k3, 9));
 }
 
+// a wider or narrower appear window scales the appear times and nothing else: the same seed,
+// positions, capabilities and priorities (docs/model.md#scenario-generation)
+TEST(Generator, AppearWindowScalesTheAppearTimesOnly) {
+  ScenarioKey k{family(CapabilityMode::Any), 25, 5, 3};
+  const Scenario base = generate_scenario(k, 4, data());
+  ScenarioKey wide = k;
+  wide.family.appear_window = 5000.0;
+  EXPECT_EQ(scenario_seed(k, 4), scenario_seed(wide, 4));
+  const Scenario s = generate_scenario(wide, 4, data());
+  ASSERT_EQ(base.tasks().size(), s.tasks().size());
+  for (std::size_t i = 0; i < s.tasks().size(); ++i) {
+    EXPECT_NEAR(s.tasks()[i].appear_time, 2.0 * base.tasks()[i].appear_time, 1e-9) << i;
+    EXPECT_LT(s.tasks()[i].appear_time, 5000.0);
+    EXPECT_EQ(s.tasks()[i].position, base.tasks()[i].position) << i;
+    EXPECT_EQ(s.tasks()[i].priority, base.tasks()[i].priority) << i;
+    EXPECT_EQ(s.tasks()[i].required, base.tasks()[i].required) << i;
+  }
+  EXPECT_EQ(s.robots(), base.robots());
+  for (double bad : {0.0, -1.0, 2e15, std::nan("")}) {
+    ScenarioKey b = k;
+    b.family.appear_window = bad;
+    EXPECT_THROW(generate_scenario(b, 4, data()), Error) << bad;
+  }
+  GenerateFlags flags;
+  flags.caps = "ANY";
+  flags.appear_window = -5.0;
+  try {
+    generator_options_of(flags);
+    FAIL() << "a negative window was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("--appear-window: "), std::string::npos) << e.what();
+  }
+  flags.appear_window = 1000.0;
+  EXPECT_EQ(generator_options_of(flags).family.appear_window, 1000.0);
+}
+
 // ---- the distributions of docs/model.md#scenario-generation ----
 
 TEST(GeneratorStatistics, TimesPositionsHeadingsAreUniform) {

@@ -479,7 +479,9 @@ class ContractNetAgent final : public RobotAgent {
       if (!c.bid && c.known.suitable && c.checked != version_) {
         c.checked = version_;
         const double d = travel_distance(self.position, c.known.info.position);
-        if (eligible_distance(m, d, self.energy)) {
+        // with the energy check off a robot bids on a task it cannot reach, and stops on the way
+        const double energy = config_.cnp_energy_check ? self.energy : std::numeric_limits<double>::infinity();
+        if (eligible_distance(m, d, energy)) {
           Message bid = make(MessageType::Bid, Address::contractor(), c.known.info);
           bid.utility = m.proximity_weight() * m.function().proximity(d) + c.known.static_u;
           bid.deadline = c.deadline;

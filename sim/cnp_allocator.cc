@@ -41,11 +41,39 @@ AllocatorInfo cnp_allocator() {
                                                 "must be 0 (off) or positive"));
                      }
                    }},
+              {.flag = "reopen-limit",
+               .field = "cnp_reopen_limit",
+               .type = OptionType::Integer,
+               .help = "times an auction nobody took opens again before the task is given up; -1: no limit, as in "
+                       "the study",
+               .set = [](SimOptions& o, const OptionValue& v) { o.cnp_reopen_limit = std::get<int>(v); },
+               .get = [](const SimOptions& o) -> OptionValue { return o.cnp_reopen_limit; },
+               .check =
+                   [](const SimOptions& o) {
+                     if (o.cnp_reopen_limit < -1) {
+                       throw Error(option_error("cnp_reopen_limit", o.cnp_reopen_limit, "must be -1 (no limit) or at least 0"));
+                     }
+                   }},
+              {.flag = "bid-energy",
+               .field = "cnp_energy_check",
+               .type = OptionType::Name,
+               .help = "check: robots bid only on tasks within their remaining energy; ignore: on any task in range",
+               .set =
+                   [](SimOptions& o, const OptionValue& v) {
+                     const std::string& name = std::get<std::string>(v);
+                     if (name != "check" && name != "ignore") {
+                       throw Error("unknown bid-energy '" + name + "' (valid: check, ignore)");
+                     }
+                     o.cnp_energy_check = name == "check";
+                   },
+               .get = [](const SimOptions& o) -> OptionValue { return std::string(o.cnp_energy_check ? "check" : "ignore"); },
+               .check = nullptr},
           },
       .make_agent = make_contract_net_agent,
+      .configure_agent = [](AgentConfig& c, const SimOptions& o) { c.cnp_energy_check = o.cnp_energy_check; },
       .make_coordinator = [](const CoordinatorContext& c) -> std::unique_ptr<Coordinator> {
-        return std::make_unique<Contractor>(
-            ContractorOptions{c.options.cnp_auction_period, c.options.cnp_completion_timeout});
+        return std::make_unique<Contractor>(ContractorOptions{
+            c.options.cnp_auction_period, c.options.cnp_completion_timeout, c.options.cnp_reopen_limit});
       },
   };
 }

@@ -197,8 +197,15 @@ bool Contractor::act(int cycle, Outbox& out) {
       awaiting_ = true;
       return true;
     }
-    // no bids, or every bidder rejected: a new opening with a fresh period
-    reopen(*find(closing_[closing_index_]), cycle, out);
+    // no bids, or every bidder rejected: a new opening with a fresh period, unless it has
+    // opened again as often as allowed (docs/model.md#contract-net-protocol-cnp)
+    Auction& a = *find(closing_[closing_index_]);
+    if (options_.reopen_limit < 0 || a.reopens < options_.reopen_limit) {
+      ++a.reopens;
+      reopen(a, cycle, out);
+    } else {
+      std::erase_if(auctions_, [&](const Auction& x) { return x.task.id == closing_[closing_index_]; });
+    }
     ++closing_index_;
     rank();
   }

@@ -46,10 +46,12 @@ class Broadcaster final : public Coordinator {
 struct ContractorOptions {
   int auction_period = 10;      // cycles an auction stays open, >= 1
   int completion_timeout = 0;   // cycles after a begin before re-auctioning; 0 = never
+  int reopen_limit = -1;        // times an auction nobody took opens again; -1 = no limit
 };
 
 // CNP: one auction per task; calls for proposals to every robot present, bids during the
-// period, awards at the close in task id order, re-opening when nobody takes it.
+// period, awards at the close in task id order, re-opening when nobody takes it (at most
+// reopen_limit times, then the task is given up).
 class Contractor final : public Coordinator {
  public:
   explicit Contractor(const ContractorOptions& options) : options_(options) {}
@@ -71,6 +73,7 @@ class Contractor final : public Coordinator {
     TaskInfo task;
     int deadline = 0;             // the cycle it closes
     std::vector<BidEntry> bids;   // of this opening
+    int reopens = 0;              // times it opened again after nobody took it
   };
   struct Held {
     TaskId task;

@@ -31,6 +31,18 @@ const std::vector<NamedValue<AssignmentCost>>& assignment_costs() {
 AssignmentCost parse_assignment_cost(std::string_view name) { return lookup_class_name(assignment_costs(), name, "assignment cost"); }
 std::string_view to_string(AssignmentCost cost) { return name_of(assignment_costs(), cost); }
 
+const std::vector<NamedValue<ReactivityOrigin>>& reactivity_origins() {
+  static const std::vector<NamedValue<ReactivityOrigin>> table = {
+      {ReactivityOrigin::AppearTime, {"time"}, "from the time written in the task's command"},
+      {ReactivityOrigin::AppearCycle, {"cycle"}, "from the cycle in which that command ran"},
+  };
+  return table;
+}
+ReactivityOrigin parse_reactivity_origin(std::string_view name) {
+  return lookup_class_name(reactivity_origins(), name, "reactivity origin");
+}
+std::string_view to_string(ReactivityOrigin origin) { return name_of(reactivity_origins(), origin); }
+
 std::string_view to_string(MessageType type) {
   switch (type) {
     case MessageType::TaskAnnounce: return "task_announce";

@@ -76,6 +76,7 @@ struct AgentConfig {
   double switch_margin = 0.0;          // uf-intent: switch target only for a utility gain above this
   int cbba_bundle_size = 5;            // cbba: tasks a bundle holds at most (SimOptions::cbba_bundle_size)
   double cbba_discount = 0.99;         // cbba: per-cycle discount of a task's reward (SimOptions::cbba_discount)
+  bool cnp_energy_check = true;        // cnp: bid only on tasks within the remaining energy
 };
 
 class RobotAgent {

@@ -40,7 +40,10 @@ RunResult Simulation::result() const {
   for (const TaskRecord& t : task_records_) {
     if (!t.completion_cycle) continue;
     ++completed;
-    sum_react += static_cast<double>(*t.start_cycle) - t.appear_time;
+    const double appear = options_.reactivity_from == ReactivityOrigin::AppearCycle
+                              ? static_cast<double>(*t.appear_cycle)
+                              : t.appear_time;
+    sum_react += static_cast<double>(*t.start_cycle) - appear;
     sum_dist += t.distance;
     sum_util += (1.0 / static_cast<double>(t.priority)) / std::max(t.distance, 1.0);
   }

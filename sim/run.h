@@ -38,6 +38,15 @@ const std::vector<NamedValue<AssignmentCost>>& assignment_costs();
 AssignmentCost parse_assignment_cost(std::string_view name);
 std::string_view to_string(AssignmentCost cost);
 
+// where a task's reactivity counts from (docs/model.md#metrics)
+enum class ReactivityOrigin : std::uint8_t {
+  AppearTime,   // the time written in the command that introduced it (the default)
+  AppearCycle,  // the cycle in which that command ran, ceil(time)
+};
+const std::vector<NamedValue<ReactivityOrigin>>& reactivity_origins();
+ReactivityOrigin parse_reactivity_origin(std::string_view name);
+std::string_view to_string(ReactivityOrigin origin);
+
 struct SimOptions {
   UtilityParams utility;               // the utility function (weights, components, D_max, m, s)
   double default_speed = 1.0;          // distance per cycle of a robot whose scenario gives none, > 0
@@ -47,6 +56,9 @@ struct SimOptions {
   int cnp_auction_period = 10;         // CNP: cycles an auction stays open, >= 1
   int cnp_completion_timeout = 0;      // CNP: cycles after an award before the contractor re-auctions
                                        //   an uncompleted task; 0 = off (the study)
+  int cnp_reopen_limit = -1;           // CNP: times an auction nobody took opens again, then the
+                                       //   task is given up; -1 = no limit (the study)
+  bool cnp_energy_check = true;        // CNP: robots bid only on tasks within their remaining energy
   bool transmitted_private = false;    // `transmitted to` tasks stay with that robot (no relay)
   double message_loss = 0.0;           // probability in [0, 1) that one delivery is dropped
   OracleKind oracle = OracleKind::FirstFit;  // KS: who plans
@@ -63,6 +75,7 @@ struct SimOptions {
   // user (transmitted tasks) always arrive. Undelivered ones are counted apart (see Metrics).
   double comm_range = std::numeric_limits<double>::infinity();
   double central_range = std::numeric_limits<double>::infinity();
+  ReactivityOrigin reactivity_from = ReactivityOrigin::AppearTime;  // a metric's definition only
   // throws dta::Error naming the bad field
   void validate() const;
 };
@@ -92,7 +105,7 @@ struct RobotRecord {
 // docs/model.md#metrics; per-task metrics are nullopt when no task was completed, pct_complete
 // and fairness when the scenario has no task (0/0: neither 100% nor fair, just undefined)
 struct Metrics {
-  std::optional<double> reactivity;               // mean of start - appear_time (cycles)
+  std::optional<double> reactivity;               // mean of start - appear (cycles; SimOptions::reactivity_from)
   std::optional<double> distance_per_task;        // mean of TaskRecord::distance
   std::optional<double> fleet_distance_per_task;  // total distance of all robots / completed
   std::optional<double> utility_achieved;         // mean of (1/p) / max(distance, 1)

@@ -54,6 +54,13 @@ void apply_run_flags(const SimSetupFlags& f, SimOptions& options) {
   if (f.message_loss) options.message_loss = *f.message_loss;
   if (f.private_transmissions) options.transmitted_private = true;
   if (f.no_early_stop) options.early_stop = false;
+  if (f.reactivity_from) {
+    try {
+      options.reactivity_from = parse_reactivity_origin(*f.reactivity_from);
+    } catch (const Error& e) {
+      throw Error(std::string("--reactivity-from: ") + e.what());
+    }
+  }
 }
 
 }  // namespace dta

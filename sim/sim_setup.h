@@ -22,6 +22,7 @@ struct SimSetupFlags {
   std::optional<int> max_cycles;
   std::optional<double> endurance;
   std::optional<double> message_loss;
+  std::optional<std::string> reactivity_from;  // "time" or "cycle" (ReactivityOrigin)
   bool private_transmissions = false;
   bool normalize_weights = false;
   bool no_early_stop = false;
@@ -50,7 +51,8 @@ SimSetup read_sim_setup(const SimSetupFlags& flags, std::ostream& err);
 void apply_sets(const std::vector<std::string>& sets, bool normalize_weights, SimOptions& options);
 
 // The run options of the flags (horizon, endurance, message loss, private transmissions, early
-// stop), each given one replacing the option; the last step of read_sim_setup, and of `dta
+// stop, where reactivity counts from), each given one replacing the option; throws dta::Error
+// naming the flag of a bad name; the last step of read_sim_setup, and of `dta
 // bench` after its own configuration reading.
 void apply_run_flags(const SimSetupFlags& flags, SimOptions& options);
 

@@ -82,6 +82,21 @@ TEST(SimUF, FractionalAppearTimeRunsInTheNextCycle) {
   EXPECT_DOUBLE_EQ(*r.metrics.reactivity, 3 - 2.5);
 }
 
+// with reactivity counted from the appear cycle the same run has reactivity 0: the robot took
+// the task in the cycle its command ran (docs/model.md#metrics)
+TEST(SimUF, ReactivityFromTheAppearCycle) {
+  ScenarioBuilder b;
+  b.robot(0.0, {100, 100}, kBomb, 1.0);
+  b.task(2.5, {130, 100}, 1, kBomb);
+  SimOptions o;
+  o.reactivity_from = ReactivityOrigin::AppearCycle;
+  const RunResult r = run(b.build(), data(), AllocatorKind::Utility, o, 1);
+  EXPECT_DOUBLE_EQ(*r.metrics.reactivity, 3 - 3);
+  EXPECT_EQ(parse_reactivity_origin("cycle"), ReactivityOrigin::AppearCycle);
+  EXPECT_EQ(to_string(ReactivityOrigin::AppearTime), "time");
+  EXPECT_THROW(parse_reactivity_origin("start"), Error);
+}
+
 // the speed of a robot whose scenario gives none is the configured default
 TEST(SimUF, DefaultSpeedApplies) {
   ScenarioBuilder b;
@@ -330,6 +345,70 @@ TEST(SimCNP, FailedWinnerAndCompletionTimeout) {
   EXPECT_EQ(count(again.metrics, MessageType::CallForProposals), 2 + 2);
   EXPECT_EQ(count(again.metrics, MessageType::Bid), 2 + 1);  // the failed robot does not bid
   EXPECT_EQ(again.metrics.messages, 4 + 3 + 2 + 2 + 2 + 1 + 1);
+}
+
+// the awarded robot failed after it bid: it answers nothing, no reject is sent or counted, and
+// the award moves to the next bidder in the same cycle (docs/model.md#contract-net-protocol-cnp)
+TEST(SimCNP, AwardToAFailedBidderMovesOnWithoutAReject) {
+  ScenarioBuilder b;
+  b.robot(0.0, {100, 100}, kBomb, 1.0);
+  b.robot(0.0, {100, 200}, kBomb, 1.0);
+  b.task(0.0, {130, 100}, 1, kBomb);  // both bid at 0; R0's bid is the higher
+  b.fails(5.0, RobotId{0});           // before the close at 10
+  const RunResult r = run(b.build(), data(), AllocatorKind::ContractNet, SimOptions{}, 1);
+  ASSERT_EQ(r.metrics.tasks_completed, 1);
+  EXPECT_EQ(*r.tasks[0].completed_by, RobotId{1});
+  EXPECT_EQ(*r.tasks[0].start_cycle, 10);
+  EXPECT_DOUBLE_EQ(r.robots[0].distance_moved, 0.0);
+  EXPECT_EQ(count(r.metrics, MessageType::Bid), 2);
+  EXPECT_EQ(count(r.metrics, MessageType::Reject), 0);
+  EXPECT_EQ(count(r.metrics, MessageType::Accept), 1);
+  // the contractor does not know of the failure: its award to R0 is sent and counted
+  EXPECT_EQ(count(r.metrics, MessageType::Award), 2);
+  EXPECT_EQ(count(r.metrics, MessageType::Begin), 1);
+}
+
+// an auction nobody takes opens again at most cnp_reopen_limit times, then the task is given up:
+// T0 (CHEMICAL) opens at 2 (a call to R0; R1 gets it on entry at 5), then every 10 cycles
+TEST(SimCNP, ReopenLimitGivesUpATaskNobodyTakes) {
+  for (int limit : {0, 1, 3}) {
+    ScenarioBuilder b;
+    b.robot(0.0, {100, 100}, kBomb, 1.0);
+    b.task(2.0, {110, 100}, 1, kChemical);
+    b.robot(5.0, {200, 100}, kBomb, 1.0);
+    SimOptions o;
+    o.cnp_reopen_limit = limit;
+    const RunResult r = run(b.build(), data(), AllocatorKind::ContractNet, o, 1);
+    EXPECT_EQ(count(r.metrics, MessageType::CallForProposals), 1 + 1 + 2 * limit) << limit;
+    EXPECT_EQ(r.metrics.messages, 1 + 1 + 2 * limit) << limit;
+    // the last opening (at 2 + 10 limit) is the last thing that happens after R1's entry at 5;
+    // giving the task up sends nothing
+    EXPECT_EQ(r.metrics.cycles_run, std::max(5, 2 + 10 * limit) + 1) << limit;
+  }
+  SimOptions bad;
+  bad.cnp_reopen_limit = -2;
+  EXPECT_THROW(bad.validate(), Error);
+}
+
+// a task beyond a robot's remaining energy: with the check (the default) it never bids; with
+// cnp_energy_check off it bids, wins, sets off and stops when its energy runs out
+TEST(SimCNP, BidEnergyCheck) {
+  ScenarioBuilder b;
+  b.robot(0.0, {100, 100}, kBomb, 1.0);
+  b.task(0.0, {200, 100}, 1, kBomb);  // 100 away
+  SimOptions o;
+  o.endurance = 60.0;
+  o.max_cycles = 300;
+  const RunResult checked = run(b.build(), data(), AllocatorKind::ContractNet, o, 1);
+  EXPECT_EQ(count(checked.metrics, MessageType::Bid), 0);
+  EXPECT_DOUBLE_EQ(checked.robots[0].distance_moved, 0.0);
+  o.cnp_energy_check = false;
+  const RunResult ignored = run(b.build(), data(), AllocatorKind::ContractNet, o, 1);
+  EXPECT_EQ(count(ignored.metrics, MessageType::Bid), 1);
+  EXPECT_EQ(count(ignored.metrics, MessageType::Begin), 1);
+  EXPECT_EQ(ignored.metrics.tasks_completed, 0);
+  EXPECT_DOUBLE_EQ(ignored.robots[0].distance_moved, 60.0);
+  EXPECT_DOUBLE_EQ(ignored.robots[0].energy_left, 0.0);
 }
 
 // ---------------------------------------------------------------------------------------------

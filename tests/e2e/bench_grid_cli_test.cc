@@ -189,6 +189,64 @@ TEST(BenchGridCli, BadGridsAreClearErrors) {
   EXPECT_NE(r.err.find("--count"), std::string::npos) << r;
 }
 
+// the options of the reproduction's sensitivity study are flags for users too
+// (docs/model.md#the-reproduction-report): the generator's appear window, CNP's re-opening and
+// bid energy, reactivity's origin; bad values are named by their flag
+TEST(SensitivityFlagsCli, AppearWindowReopenLimitBidEnergyReactivity) {
+  const std::string dir = temp_dir() + "/sens";
+  const std::vector<std::string> grid = {"--family", "random", "--tasks", "10", "--robots", "2",
+                                         "--count",  "3",      "--allocator", "cnp"};
+  auto with = [&](const std::string& name, std::vector<std::string> extra) {
+    std::vector<std::string> args = grid;
+    args.insert(args.end(), extra.begin(), extra.end());
+    args.insert(args.end(), {"--out", dir + "/" + name, "--format", "csv"});
+    CommandResult r = bench(args);
+    EXPECT_EQ(0, r.exit_code) << r;
+    return csv_rows(r.out);
+  };
+  const auto base = with("base", {});
+  ASSERT_EQ(1u + 3, base.size());
+  // the same scenarios with the appear times halved: other runs
+  EXPECT_NE(column(base, "reactivity"), column(with("window", {"--appear-window", "1250"}), "reactivity"));
+  // no re-opening: nobody's call is repeated, so fewer calls for proposals
+  const auto never = with("never", {"--reopen-limit", "0"});
+  long base_calls = 0, never_calls = 0;
+  for (const std::string& v : column(base, "msg_call_for_proposals")) base_calls += std::stol(v);
+  for (const std::string& v : column(never, "msg_call_for_proposals")) never_calls += std::stol(v);
+  EXPECT_LT(never_calls, base_calls);
+  EXPECT_EQ(4u, with("energy", {"--bid-energy", "ignore", "--endurance", "300"}).size());
+  EXPECT_EQ(4u, with("cycle", {"--reactivity-from", "cycle"}).size());
+
+  struct Bad {
+    std::vector<std::string> args;
+    std::string message;
+  };
+  const std::vector<Bad> bad = {
+      {{"--bid-energy", "maybe"}, "--bid-energy: unknown bid-energy 'maybe' (valid: check, ignore)"},
+      {{"--reactivity-from", "start"}, "--reactivity-from: unknown reactivity origin 'start'"},
+      {{"--reopen-limit", "-3"}, "cnp_reopen_limit = -3 must be -1 (no limit) or at least 0"},
+      {{"--appear-window", "0"}, "--appear-window: generator: the appear window must be a positive number"},
+  };
+  for (const Bad& b : bad) {
+    std::vector<std::string> args = grid;
+    args.insert(args.end(), b.args.begin(), b.args.end());
+    args.insert(args.end(), {"--out", dir + "/bad"});
+    CommandResult r = bench(args);
+    EXPECT_NE(0, r.exit_code) << r;
+    EXPECT_NE(r.err.find(b.message), std::string::npos) << r;
+  }
+  // dta generate takes the window; dta run the reactivity origin
+  ASSERT_EQ(0, run_dta({"generate", "--family", "ANY", "--tasks", "5", "--robots", "2", "--count", "1",
+                        "--appear-window", "100", "--out", dir + "/gen", "--quiet"})
+                   .exit_code);
+  const std::string file = dir + "/gen/any_t5_r2_i000_s1.txt";
+  const CommandResult t = run_dta({"run", file, "--allocator", "uf", "--reactivity-from", "cycle"});
+  ASSERT_EQ(0, t.exit_code) << t;
+  CommandResult g = run_dta({"generate", "--family", "ANY", "--appear-window", "-1", "--out", dir + "/gen2"});
+  EXPECT_NE(0, g.exit_code);
+  EXPECT_NE(g.err.find("--appear-window: "), std::string::npos) << g;
+}
+
 TEST(RunSeedCli, RunAndGapTakeARunSeed) {
   const std::string root = temp_dir();
   ASSERT_EQ(0, run_dta({"generate", "--family", "ANY", "--tasks", "10", "--robots", "3", "--count", "3", "--out",
