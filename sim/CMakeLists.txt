@@ -7,6 +7,7 @@ add_library(dta_sim
   allocator_registry.cc
   ${DTA_ALLOCATOR_SOURCES}
   agents.cc
+  robot_policy.cc
   coordinators.cc
   planner.cc
   ssi.cc
@@ -38,6 +39,7 @@ if(DTA_BUILD_TESTS)
       allocator_registry_test.cc
       relabel_test.cc
       progress_parallel_test.cc
+      robot_policy_test.cc
     LIBS dta_sim
     LABELS threaded)  # properties_test: the golden hash on 1 and 2 threads
   # the bound chain against the simulator on thousands of generated scenarios (tests/oracle/),

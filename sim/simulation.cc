@@ -23,8 +23,20 @@ int event_cycle(double time, int max_cycles) {
 
 Simulation::Simulation(const Scenario& scenario, const CapabilityData& data, AllocatorKind allocator,
                        const SimOptions& options, std::uint64_t seed, TraceSink* trace, const Plan* plan)
+    : Simulation(scenario, data, allocator_info(allocator), nullptr, options, seed, trace, plan) {}
+
+Simulation::Simulation(const Scenario& scenario, const CapabilityData& data, RobotPolicy& policy,
+                       const SimOptions& options, std::uint64_t seed, TraceSink* trace)
+    : Simulation(scenario, data, policy_allocator_info(), &policy, options, seed, trace, nullptr) {}
+
+Simulation::Simulation(const Scenario& scenario, const CapabilityData& data,
+                       const AllocatorInfo& allocator, RobotPolicy* policy,
+                       const SimOptions& options, std::uint64_t seed, TraceSink* trace,
+                       const Plan* plan)
     : scenario_(scenario),
-      allocator_(&allocator_info(allocator)),
+      allocator_(&allocator),
+      needs_neighbours_(policy != nullptr ? policy->wants_neighbours()
+                                          : allocator.needs_neighbours),
       options_(options),
       trace_(trace),
       model_(options.utility, data),
@@ -56,7 +68,8 @@ Simulation::Simulation(const Scenario& scenario, const CapabilityData& data, All
     c.seed = derive_seed(seed, {static_cast<std::uint64_t>(r.id.value)});
     c.keep_transmitted = options_.transmitted_private;
     if (allocator_->configure_agent != nullptr) allocator_->configure_agent(c, options_);
-    agents_.push_back(make_agent(allocator, c));
+    agents_.push_back(policy != nullptr ? make_policy_agent(c, *policy)
+                                        : make_agent(allocator.kind, c));
   }
   present_.reserve(n_robots);
   limited_range_ = std::isfinite(options_.comm_range) || std::isfinite(options_.central_range);
@@ -323,7 +336,7 @@ void Simulation::step(int cycle, std::optional<RobotId> stop_after) {
 
     // (b) deciding, with the messages delivered so far
     RobotSelf me = self(id, cycle);
-    if (allocator_->needs_neighbours) me.neighbours = neighbours(id);
+    if (needs_neighbours_) me.neighbours = neighbours(id);
     agent.decide(me, network_);
     network_.flush();
     sync_target(id, cycle);

@@ -16,6 +16,7 @@
 #include "sim/coordinators.h"
 #include "sim/planner.h"
 #include "sim/robot_api.h"
+#include "sim/robot_policy.h"
 #include "sim/run.h"
 
 namespace dta {
@@ -26,6 +27,10 @@ class Simulation {
   Simulation(const Scenario& scenario, const CapabilityData& data, AllocatorKind allocator,
              const SimOptions& options, std::uint64_t seed, TraceSink* trace = nullptr,
              const Plan* plan = nullptr);
+  // a policy outside the registry (sim/robot_policy.h, docs/model.md#robot-policies); the
+  // policy must outlive the simulation
+  Simulation(const Scenario& scenario, const CapabilityData& data, RobotPolicy& policy,
+             const SimOptions& options, std::uint64_t seed, TraceSink* trace = nullptr);
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
 
@@ -87,6 +92,10 @@ class Simulation {
     const Simulation* sim_;
   };
 
+  Simulation(const Scenario& scenario, const CapabilityData& data, const AllocatorInfo& allocator,
+             RobotPolicy* policy, const SimOptions& options, std::uint64_t seed, TraceSink* trace,
+             const Plan* plan);
+
   static std::size_t idx(RobotId r) { return static_cast<std::size_t>(r.value); }
   static std::size_t idx(TaskId t) { return static_cast<std::size_t>(t.value); }
 
@@ -102,6 +111,7 @@ class Simulation {
 
   const Scenario& scenario_;
   const AllocatorInfo* allocator_;  // what the allocator is and how to build it
+  bool needs_neighbours_ = false;   // decisions are told RobotSelf::neighbours
   SimOptions options_;
   TraceSink* trace_;
   UtilityModel model_;
