@@ -21,6 +21,7 @@ pybind11_add_module(dta_python MODULE NO_EXTRAS
   module.cc
   scenario_bindings.cc
   run_bindings.cc
+  allocator_bindings.cc
   solver_bindings.cc
 )
 set_target_properties(dta_python PROPERTIES
@@ -44,4 +45,10 @@ if(DTA_BUILD_TESTS)
     ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};DTA_BINARY=$<TARGET_FILE:dta>;DTA_TEST_DATA=${PROJECT_SOURCE_DIR}/data;DTA_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/test_tmp"
     TIMEOUT 600 LABELS threaded)
   add_dependencies(dta_python dta)  # the tests call the program
+  # the per-decision benchmark of Python allocators, on a tiny grid: it runs and prints its table
+  add_test(NAME python_bench_allocators
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench_allocators.py --tasks 5 --robots 2 --count 1 --repeat 1)
+  set_tests_properties(python_bench_allocators PROPERTIES
+    ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}"
+    PASS_REGULAR_EXPRESSION "nearest \\(Python\\) +[0-9]+ +[0-9.]+ +[0-9]+")
 endif()

@@ -13,6 +13,7 @@
 
 #include "model/capability_data.h"
 #include "model/scenario.h"
+#include "sim/run.h"
 
 namespace dta::python {
 
@@ -24,6 +25,11 @@ namespace py = pybind11;
 struct PyScenario {
   std::shared_ptr<const Scenario> scenario;
   std::string name;
+};
+
+// dta.Options: the simulator's options, validated once (python/run_bindings.cc)
+struct PyOptions {
+  SimOptions options;
 };
 
 // The survey and suitability data of default_data_dir() (DTA_DATA_DIR overrides it), loaded once.
@@ -47,7 +53,18 @@ py::array checked_array(const py::handle& object, int ndim, const std::string& k
 // a one-dimensional array of integers as int64 values
 std::vector<std::int64_t> int64_vector(const py::handle& object, const std::string& what);
 
+// one run in the result schema of `dta run` (docs/model.md#result-schema), `label` in its
+// allocator column
+py::dict result_dict(const PyScenario& ps, const std::string& label, std::uint64_t seed,
+                     const RunResult& r);
+
+// dta.run with a dta.Allocator instance (docs/python.md#writing-an-allocator-in-python), the GIL
+// held
+py::dict run_python_allocator(const PyScenario& scenario, const py::object& allocator,
+                              const PyOptions& options, std::uint64_t seed);
+
 void bind_scenarios(py::module_& m);
+void bind_allocators(py::module_& m);
 void bind_runs(py::module_& m);
 void bind_solvers(py::module_& m);
 

@@ -55,8 +55,9 @@ PYBIND11_MODULE(dta, m) {
   m.doc() =
       "dta: dynamic multi-robot task allocation (docs/python.md).\n\n"
       "Scenarios (Scenario, generate), simulator runs with any allocator of `dta run` (Options, run,\n"
-      "run_many, run_columns, allocator_names) and the exact solvers of `dta solve` on numpy arrays\n"
-      "(knapsack, multiple_knapsack, linear_assignment). Bad input raises ValueError with the\n"
+      "run_many, run_columns, allocator_names), allocators written in Python (Allocator, RobotView,\n"
+      "ViewTask, ViewMessage, RunInfo, AllocatorError) and the exact solvers of `dta solve` on numpy\n"
+      "arrays (knapsack, multiple_knapsack, linear_assignment). Bad input raises ValueError with the\n"
       "message the `dta` program prints, or TypeError for an argument of the wrong type.";
   // dta::Error is bad input: the program's exit code 1, Python's ValueError, same message
   py::register_exception_translator([](std::exception_ptr p) {
@@ -73,5 +74,6 @@ PYBIND11_MODULE(dta, m) {
   m.attr("__version__") = DTA_VERSION;
   bind_scenarios(m);
   bind_runs(m);
+  bind_allocators(m);
   bind_solvers(m);
 }

@@ -23,10 +23,6 @@ namespace dta::python {
 
 namespace {
 
-struct PyOptions {
-  SimOptions options;
-};
-
 // "NAME=VALUE" as --set reads it; 17 digits read back to the same double
 std::string assignment(const std::string& name, double value) { return name + "=" + number_17g(value); }
 
@@ -131,13 +127,16 @@ std::int64_t or_minus_one(const std::optional<T>& v) {
   return v ? static_cast<std::int64_t>(*v) : -1;
 }
 
+}  // namespace
+
 // one run in the result schema: the key and metric columns of its CSV row, then its task and
 // robot records (files' ids) as columns, as `dta run --format json` writes them
-py::dict result_dict(const PyScenario& ps, AllocatorKind kind, std::uint64_t seed, const RunResult& r) {
+py::dict result_dict(const PyScenario& ps, const std::string& label, std::uint64_t seed,
+                     const RunResult& r) {
   const Scenario& s = *ps.scenario;
   py::dict d;
   d["scenario"] = ps.name;
-  d["allocator"] = std::string(allocator_info(kind).label);
+  d["allocator"] = label;
   d["run_seed"] = seed;
   d["tasks"] = s.tasks().size();
   d["robots"] = s.robots().size();
@@ -196,6 +195,13 @@ py::dict result_dict(const PyScenario& ps, AllocatorKind kind, std::uint64_t see
   return d;
 }
 
+namespace {
+
+py::dict result_dict(const PyScenario& ps, AllocatorKind kind, std::uint64_t seed,
+                     const RunResult& r) {
+  return result_dict(ps, std::string(allocator_info(kind).label), seed, r);
+}
+
 constexpr const char* kOptionsDoc =
     "The simulator's options for runs, set in the order of `dta run`\n"
     "(docs/model.md#one-setting-on-every-command): the configuration file, then `set` (the --set\n"
@@ -220,7 +226,12 @@ constexpr const char* kRunDoc =
     "of read-only numpy arrays (docs/python.md#runs; -1 stands for none in the int64 columns).\n\n"
     "options: an Options, or its keyword arguments given here directly (not both).\n"
     "run_seed: the run's seed (docs/model.md#seed-streams), as --run-seed.\n"
-    "Raises ValueError on an unknown allocator or bad options.";
+    "Raises ValueError on an unknown allocator or bad options.\n\n"
+    "allocator may also be an instance of a dta.Allocator subclass: its decide(view) makes every\n"
+    "robot's decision, with the GIL held (docs/python.md#writing-an-allocator-in-python); its\n"
+    "`name` attribute (default: the class name) fills the allocator column. An exception in it\n"
+    "raises dta.AllocatorError naming the scenario, allocator, robot and cycle (the original as\n"
+    "its __cause__); a bad decision raises ValueError or TypeError.";
 
 constexpr const char* kRunManyDoc =
     "Runs every (scenario, allocator) pair of `jobs` with the same options and run seed on\n"
@@ -251,6 +262,10 @@ void bind_runs(py::module_& m) {
       .def_property_readonly(
           "s", [](const PyOptions& o) { return o.options.utility.sigmoid_s; }, "s: the sigmoid's spread.")
       .def_property_readonly(
+          "proximity",
+          [](const PyOptions& o) { return std::string(to_string(o.options.utility.proximity)); },
+          "The proximity term D(d): \"sigmoid\" or \"linear\" (docs/model.md#utility-function).")
+      .def_property_readonly(
           "d_max", [](const PyOptions& o) { return o.options.utility.d_max; }, "D_max: the farthest a robot responds to a task.")
       .def_property_readonly(
           "max_cycles", [](const PyOptions& o) { return o.options.max_cycles; }, "Cycles simulated: 0 .. max_cycles - 1.")
@@ -279,9 +294,25 @@ void bind_runs(py::module_& m) {
 
   m.def(
       "run",
-      [](const PyScenario& scenario, const std::string& allocator, std::optional<PyOptions> options,
+      [](const PyScenario& scenario, const py::object& allocator, std::optional<PyOptions> options,
          std::uint64_t run_seed, const py::kwargs& kwargs) {
-        const AllocatorKind kind = parse_allocator(allocator);
+        if (!py::isinstance<py::str>(allocator)) {
+          const py::object base = py::module_::import("dta").attr("Allocator");
+          if (py::isinstance<py::type>(allocator) &&
+              PyObject_IsSubclass(allocator.ptr(), base.ptr()) == 1) {
+            const std::string cls = py::str(allocator.attr("__name__")).cast<std::string>();
+            throw py::type_error("run: allocator is the class " + cls + "; pass an instance, " +
+                                 cls + "()");
+          }
+          if (!py::isinstance(allocator, base)) {
+            throw py::type_error(
+                "run: allocator must be a name (str) or a dta.Allocator instance, not " +
+                py::str(py::type::of(allocator).attr("__name__")).cast<std::string>());
+          }
+          const PyOptions o{options_of(options, kwargs)};
+          return run_python_allocator(scenario, allocator, o, run_seed);
+        }
+        const AllocatorKind kind = parse_allocator(allocator.cast<std::string>());
         const SimOptions o = options_of(options, kwargs);
         RunResult r;
         {

@@ -13,7 +13,10 @@ def test_everything_has_a_docstring():
             for member, value in vars(obj).items():
                 if member.startswith("_") and member not in ("__init__", "__repr__", "__eq__"):
                     continue
-                assert getattr(value, "__doc__", None), f"{name}.{member}"
+                # a slot's docstring is its value in a __slots__ dict (what help() shows)
+                slots = vars(obj).get("__slots__")
+                slot_doc = slots.get(member) if isinstance(slots, dict) else None
+                assert getattr(value, "__doc__", None) or slot_doc, f"{name}.{member}"
 
 
 def test_run_columns_are_the_schema():
