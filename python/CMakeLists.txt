@@ -36,6 +36,11 @@ target_link_libraries(dta_python PRIVATE dta_benchmarks dta_sim dta_solvers dta_
 # /usr/lib/python3/dist-packages)
 set(DTA_PYTHON_INSTALL_DIR "${Python3_SITEARCH}" CACHE PATH "install folder of the dta Python module")
 install(TARGETS dta_python LIBRARY DESTINATION "${DTA_PYTHON_INSTALL_DIR}")
+# the type stubs beside the module, in the build tree and installed (PEP 561: dta.pyi next to
+# dta.cpython-*.so is what editors and type checkers read)
+# (configure_file copies it again whenever it changes)
+configure_file(dta.pyi ${CMAKE_CURRENT_BINARY_DIR}/dta.pyi COPYONLY)
+install(FILES dta.pyi DESTINATION "${DTA_PYTHON_INSTALL_DIR}")
 
 if(DTA_BUILD_TESTS)
   # the module against the `dta` program on the same inputs (python/tests/)
