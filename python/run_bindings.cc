@@ -326,10 +326,19 @@ void bind_runs(py::module_& m) {
 
   m.def(
       "run_many",
-      [](const std::vector<std::pair<PyScenario, std::string>>& jobs, std::optional<PyOptions> options,
+      [](const std::vector<std::pair<PyScenario, py::object>>& jobs, std::optional<PyOptions> options,
          std::uint64_t run_seed, int threads, const py::kwargs& kwargs) {
         std::vector<AllocatorKind> kinds;
-        for (const auto& job : jobs) kinds.push_back(parse_allocator(job.second));
+        for (const auto& job : jobs) {
+          // a Python allocator needs the GIL, which the workers run without
+          if (!py::isinstance<py::str>(job.second)) {
+            throw py::type_error(
+                "run_many: allocators are given by name (str), not " +
+                py::str(py::type::of(job.second).attr("__name__")).cast<std::string>() +
+                "; run a dta.Allocator with dta.run");
+          }
+          kinds.push_back(parse_allocator(job.second.cast<std::string>()));
+        }
         const SimOptions o = options_of(options, kwargs);
         const CapabilityData& data = capability_data();
         std::vector<RunResult> results(jobs.size());

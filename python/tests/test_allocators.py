@@ -215,6 +215,10 @@ def test_bad_decisions_are_value_and_type_errors():
     with pytest.raises(TypeError, match=r"allocator must be a name \(str\) or a dta.Allocator instance, not int"):
         dta.run(dta.Scenario.parse(TWO_TASKS, name="two.txt"), allocator=3)
 
+    with pytest.raises(TypeError, match="run_many: allocators are given by name \\(str\\), not Nearest; run a "
+                                        "dta.Allocator with dta.run"):
+        dta.run_many([(dta.Scenario.parse(TWO_TASKS, name="two.txt"), Nearest())])
+
     class BadName(dta.Allocator):
         name = 3
 
