@@ -21,6 +21,7 @@ pybind11_add_module(dta_python MODULE NO_EXTRAS
   module.cc
   scenario_bindings.cc
   run_bindings.cc
+  allocator_bindings.cc
   solver_bindings.cc
 )
 set_target_properties(dta_python PROPERTIES
@@ -35,6 +36,11 @@ target_link_libraries(dta_python PRIVATE dta_benchmarks dta_sim dta_solvers dta_
 # /usr/lib/python3/dist-packages)
 set(DTA_PYTHON_INSTALL_DIR "${Python3_SITEARCH}" CACHE PATH "install folder of the dta Python module")
 install(TARGETS dta_python LIBRARY DESTINATION "${DTA_PYTHON_INSTALL_DIR}")
+# the type stubs beside the module, in the build tree and installed (PEP 561: dta.pyi next to
+# dta.cpython-*.so is what editors and type checkers read)
+# (configure_file copies it again whenever it changes)
+configure_file(dta.pyi ${CMAKE_CURRENT_BINARY_DIR}/dta.pyi COPYONLY)
+install(FILES dta.pyi DESTINATION "${DTA_PYTHON_INSTALL_DIR}")
 
 if(DTA_BUILD_TESTS)
   # the module against the `dta` program on the same inputs (python/tests/)
@@ -44,4 +50,10 @@ if(DTA_BUILD_TESTS)
     ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};DTA_BINARY=$<TARGET_FILE:dta>;DTA_TEST_DATA=${PROJECT_SOURCE_DIR}/data;DTA_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/test_tmp"
     TIMEOUT 600 LABELS threaded)
   add_dependencies(dta_python dta)  # the tests call the program
+  # the per-decision benchmark of Python allocators, on a tiny grid: it runs and prints its table
+  add_test(NAME python_bench_allocators
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench_allocators.py --tasks 5 --robots 2 --count 1 --repeat 1)
+  set_tests_properties(python_bench_allocators PROPERTIES
+    ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}"
+    PASS_REGULAR_EXPRESSION "nearest \\(Python\\) +[0-9]+ +[0-9.]+ +[0-9]+")
 endif()
