@@ -1,12 +1,66 @@
 // dta: dynamic multi-robot task allocation toolkit. One program, one subcommand per job.
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <iostream>
+#include <string_view>
 
 #include "app/cli_util.h"
 #include "app/commands.h"
 #include "model/error.h"
+
+namespace {
+
+// the subcommands each registration function adds to the root, in the order of the help
+struct CommandGroup {
+  std::initializer_list<std::string_view> names;
+  void (*add)(CLI::App& root, const dta::app::GlobalOptions& global);
+};
+
+const CommandGroup kGroups[] = {
+    {{"scenario"}, dta::app::add_scenario_commands},
+    {{"solve", "instance"}, dta::app::add_solve_commands},
+    {{"generate", "bench", "reproduce", "merge"}, dta::app::add_bench_commands},
+    {{"tune", "eval"}, dta::app::add_tune_commands},
+    {{"run", "verify", "utility"}, dta::app::add_run_commands},
+    {{"oracle", "gap", "hardness"}, dta::app::add_oracle_commands},
+    {{"plot"}, dta::app::add_plot_commands},
+    {{"replay"}, dta::app::add_replay_commands},
+};
+
+// Which groups the command line needs (docs/performance.md#start-up): building every
+// subcommand's options costs more than many commands' whole work, so only the group of the
+// subcommand named is built. The first word that is not a flag (nor the value of --data-dir)
+// names it; `dta --version` alone needs none; anything else (no subcommand, an unknown one,
+// --help before it) builds them all, so that the help and the usage errors list every one.
+std::vector<const CommandGroup*> groups_needed(int argc, char** argv) {
+  bool version = false;
+  for (int a = 1; a < argc; ++a) {
+    const std::string_view arg = argv[a];
+    if (arg == "--data-dir") {
+      ++a;
+      continue;
+    }
+    if (arg == "--help" || arg == "-h" || arg == "--help-all" || arg == "--") break;
+    if (arg == "--version") version = true;
+    if (arg.empty() || arg[0] == '-') continue;
+    for (const CommandGroup& g : kGroups) {
+      for (std::string_view name : g.names) {
+        if (name == arg) return {&g};
+      }
+    }
+    break;
+  }
+  std::vector<const CommandGroup*> all;
+  bool other_flags = false;
+  for (int a = 1; a < argc; ++a) other_flags = other_flags || std::strcmp(argv[a], "--version") != 0;
+  if (version && !other_flags) return all;
+  for (const CommandGroup& g : kGroups) all.push_back(&g);
+  return all;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App root{"dta: dynamic multi-robot task allocation (utility-function allocators, baselines, oracles)"};
@@ -18,14 +72,7 @@ int main(int argc, char** argv) {
                   "folder with uav_survey.csv and suitability.csv (default: the shipped data/, or $DTA_DATA_DIR)")
       ->check(CLI::ExistingDirectory);
 
-  dta::app::add_scenario_commands(root, global);
-  dta::app::add_solve_commands(root, global);
-  dta::app::add_bench_commands(root, global);
-  dta::app::add_tune_commands(root, global);
-  dta::app::add_run_commands(root, global);
-  dta::app::add_oracle_commands(root, global);
-  dta::app::add_plot_commands(root, global);
-  dta::app::add_replay_commands(root, global);
+  for (const CommandGroup* group : groups_needed(argc, argv)) group->add(root, global);
   dta::app::add_value_checks(root);
 
   try {

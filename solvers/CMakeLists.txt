@@ -20,6 +20,7 @@ add_library(dta_solvers STATIC
   mkp_knapsack_search.cc
   mkp_bin_completion.cc
   mkp_dw.cc
+  lp_engines.cc
   gap.cc
   route_dp.cc
   result_format.cc
@@ -27,9 +28,26 @@ add_library(dta_solvers STATIC
 target_include_directories(dta_solvers PUBLIC ${PROJECT_SOURCE_DIR})
 # model: file reading and errors only (solvers know nothing of robots)
 target_link_libraries(dta_solvers PUBLIC dta_model PRIVATE dta_build_flags)
-# matching: Eigen sparse matrices in the interface, CSparse underneath; LP bounds: Ipopt;
-# the multiple knapsack's column generation: Clp
-target_link_libraries(dta_solvers PUBLIC Eigen3::Eigen PRIVATE dta::cxsparse PkgConfig::IPOPT PkgConfig::CLP)
+# matching: Eigen sparse matrices in the interface, CSparse underneath
+target_link_libraries(dta_solvers PUBLIC Eigen3::Eigen PRIVATE dta::cxsparse)
+
+# LP bounds (Ipopt) and the multiple knapsack's column generation (Clp) run in a plugin loaded
+# on first use (solvers/lp_engines.h), so that a program maps Ipopt, Clp and their dozen
+# dependencies only when it solves an LP (docs/performance.md#start-up). It is written beside
+# the dta program; the loader also looks in this build folder, for the tests and the Python
+# module.
+add_library(dta_lp_engines MODULE lp_engines_plugin.cc)
+set_target_properties(dta_lp_engines PROPERTIES
+  OUTPUT_NAME dta_lp_engines
+  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/app
+  CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON)
+target_include_directories(dta_lp_engines PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(dta_lp_engines PRIVATE PkgConfig::IPOPT PkgConfig::CLP dta_build_flags)
+target_link_libraries(dta_solvers PRIVATE ${CMAKE_DL_LIBS})
+target_compile_definitions(dta_solvers PRIVATE DTA_LP_ENGINES_BUILD_DIR="${PROJECT_BINARY_DIR}/app")
+# every program linking the solvers finds the plugin built
+add_dependencies(dta_solvers dta_lp_engines)
 # result_format: the JSON form of a solve result
 target_link_libraries(dta_solvers PRIVATE nlohmann_json::nlohmann_json)
 
@@ -42,6 +60,8 @@ if(DTA_BUILD_TESTS)
       lp_bound_test.cc
       assignment_io_test.cc
     LIBS dta_solvers)
+  # the plugin loader: its own program, since a loaded plugin stays for the process's life
+  dta_add_test(lp_engines_test SOURCES lp_engines_test.cc LIBS dta_solvers)
   dta_add_test(mkp_test SOURCES mkp_test.cc mkp_dw_test.cc mkp_dw_fixing_test.cc LIBS dta_solvers)
   dta_add_test(gap_route_test SOURCES gap_test.cc route_dp_test.cc LIBS dta_solvers)
 endif()

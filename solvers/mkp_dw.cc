@@ -2,17 +2,16 @@
 // knapsack pricing) and the packing of its columns into a solution.
 #include "solvers/mkp_dw.h"
 
-#include <ClpSimplex.hpp>
-#include <CoinFinite.hpp>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <numeric>
 #include <string>
 
 #include "model/error.h"
 #include "solvers/knapsack.h"
+#include "solvers/lp_engines.h"
 #include "solvers/mkp.h"
 #include "solvers/solver_util.h"
 
@@ -98,41 +97,28 @@ std::vector<std::vector<int>> group_members(const std::vector<int>& group) {
 // the master LP: one row per item, then one per knapsack, all <= 1; maximised
 class Master {
  public:
-  Master(int items, int knapsacks) : n_(items) {
-    lp_.setLogLevel(0);
-    lp_.resize(items + knapsacks, 0);
-    for (int r = 0; r < items + knapsacks; ++r) {
-      lp_.setRowLower(r, -COIN_DBL_MAX);
-      lp_.setRowUpper(r, 1.0);
-    }
-    lp_.setOptimizationDirection(-1.0);
-  }
+  // Clp runs in the LP-engines plugin, loaded on first use (solvers/lp_engines.h)
+  Master(int items, int knapsacks) : n_(items), lp_(lp_plugin::engines().new_dw_master(items + knapsacks)) {}
 
   void add(const DwColumn& col) {
     rows_.clear();
     for (int i : col.items) rows_.push_back(i);
     rows_.push_back(n_ + col.knapsack);
-    ones_.assign(rows_.size(), 1.0);
-    lp_.addColumn(static_cast<int>(rows_.size()), rows_.data(), ones_.data(), 0.0, 1.0,
-                  static_cast<double>(col.profit));
+    lp_->add_column(static_cast<int>(rows_.size()), rows_.data(), static_cast<double>(col.profit));
   }
 
   // solves from the last basis; false if Clp did not reach an optimum
-  bool solve() {
-    lp_.primal();
-    return lp_.isProvenOptimal();
-  }
+  bool solve() { return lp_->solve(); }
 
-  double value() const { return lp_.objectiveValue(); }
+  double value() const { return lp_->value(); }
   // dual of row r, >= 0 for a <= row of the maximisation
-  double dual(int r) const { return std::max(0.0, lp_.dualRowSolution()[r]); }
-  double x(int c) const { return lp_.primalColumnSolution()[c]; }
+  double dual(int r) const { return std::max(0.0, lp_->dual(r)); }
+  double x(int c) const { return lp_->x(c); }
 
  private:
   int n_;
-  ClpSimplex lp_;
+  std::unique_ptr<lp_plugin::DwMaster> lp_;
   std::vector<int> rows_;
-  std::vector<double> ones_;
 };
 
 }  // namespace

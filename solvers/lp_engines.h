@@ -1,0 +1,66 @@
+// Internal to the solvers (lp_bound.cc, mkp_dw.cc); not part of the public API.
+//
+// The two LP engines, Ipopt (solve_lp) and Clp (the column-generation master of mkp_dw), live
+// in a plugin, libdta_lp_engines.so, that is loaded on first use: linking them into every
+// program would map about twenty shared libraries (Ipopt, MUMPS, scotch, LAPACK, BLAS,
+// gfortran, Clp, CoinUtils, ...) at each start, most of the start-up time of a command that
+// never solves an LP (docs/performance.md#start-up). The plugin is searched next to the
+// running program (/proc/self/exe), next to the shared object holding this code (the Python
+// module), then in the build folder it was built in; $DTA_LP_ENGINES, when set, names the one
+// file to load instead. engines() throws dta::Error naming the places tried when none holds it.
+//
+// The plugin throws nothing: failures come back as a status and a message, and the callers
+// turn them into dta::Error.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "solvers/lp_bound.h"
+
+namespace dta::solvers::lp_plugin {
+
+// bumped whenever a class below changes; the loader refuses a plugin of another version
+inline constexpr int kAbiVersion = 1;
+
+// what an Ipopt solve ended with
+enum class IpoptOutcome {
+  Optimal,     // converged (or to an acceptable level)
+  Feasible,    // stopped early: a limit, a stall; x is the last iterate
+  Infeasible,  // Ipopt detected an infeasible problem
+  Failed,      // initialisation or the solve failed outright; `message` says how
+};
+
+// the column-generation master: max sum profit_c x_c, each row sum x_c <= 1, 0 <= x_c <= 1
+class DwMaster {
+ public:
+  virtual ~DwMaster() = default;
+  // a new column with a 1 in each of `rows` (count entries) and objective `profit`
+  virtual void add_column(int count, const int* rows, double profit) = 0;
+  // re-solves from the last basis (primal simplex); false if no proven optimum
+  virtual bool solve() = 0;
+  virtual double value() const = 0;
+  virtual double dual(int row) const = 0;  // as the simplex reports it
+  virtual double x(int column) const = 0;
+};
+
+class Engines {
+ public:
+  virtual ~Engines() = default;
+  // the LP (already validated, at least one column) with Ipopt; fills x, row_duals, objective
+  // and iterations of `out`
+  virtual IpoptOutcome solve_lp(const SparseLp& lp, const IpoptOptions& options, LpSolution& out,
+                                std::string& message) const = 0;
+  // an empty master with `rows` rows, silenced
+  virtual std::unique_ptr<DwMaster> new_dw_master(int rows) const = 0;
+};
+
+// the plugin's entry point, extern "C" so that dlsym finds it by this name
+inline constexpr const char* kEntryPoint = "dta_lp_engines";
+using EntryPoint = const Engines* (*)(int abi_version);
+
+// the engines, loading the plugin on the first call (thread-safe); throws dta::Error when it
+// cannot be found or loaded
+const Engines& engines();
+
+}  // namespace dta::solvers::lp_plugin
