@@ -21,12 +21,13 @@ struct ClassName {
   InstanceClass value;
   std::string_view name;
 };
-constexpr std::array<ClassName, 5> kClassNames{{
+constexpr std::array<ClassName, 6> kClassNames{{
     {InstanceClass::Uncorrelated, "unc"},
     {InstanceClass::WeaklyCorrelated, "wcor"},
     {InstanceClass::StronglyCorrelated, "scor"},
     {InstanceClass::InverseStronglyCorrelated, "iscor"},
     {InstanceClass::SubsetSum, "ss"},
+    {InstanceClass::AlmostStronglyCorrelated, "ascor"},
 }};
 
 struct CapacityName {
@@ -70,6 +71,10 @@ void draw_items(Rng& rng, const GeneratorOptions& o, std::vector<std::int64_t>& 
       case InstanceClass::SubsetSum:
         w[i] = uniform_in(rng, 10, r);
         p[i] = w[i];
+        break;
+      case InstanceClass::AlmostStronglyCorrelated:
+        w[i] = uniform_in(rng, 10, r);
+        p[i] = uniform_in(rng, w[i] + r / 10 - r / 500, w[i] + r / 10 + r / 500);
         break;
     }
   }

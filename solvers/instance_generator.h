@@ -8,6 +8,8 @@
 //   scor   strongly correlated:         w uniform in [10, R], p = w + 10
 //   iscor  inverse strongly correlated: p uniform in [10, R], w = p + 10
 //   ss     subset sum:                  w uniform in [10, R], p = w
+//   ascor  almost strongly correlated:  w uniform in [10, R], p uniform in
+//                                       [w + R/10 - R/500, w + R/10 + R/500]
 // (R/10 is integer division.) Capacities, W the sum of the weights:
 //   sim  similar:    c_j uniform in [floor(0.4 W/m), floor(0.6 W/m)] for j < m
 //   dis  dissimilar: c_j uniform in [0, floor((floor(W/2) - sum_{k<j} c_k) / 2)] for j < m
@@ -33,15 +35,17 @@
 
 namespace dta::solvers {
 
-enum class InstanceClass { Uncorrelated, WeaklyCorrelated, StronglyCorrelated, InverseStronglyCorrelated, SubsetSum };
+enum class InstanceClass { Uncorrelated, WeaklyCorrelated, StronglyCorrelated, InverseStronglyCorrelated, SubsetSum,
+                           AlmostStronglyCorrelated };
 enum class CapacityKind { Similar, Dissimilar };
 
-// the names of the command line and files: "unc", "wcor", "scor", "iscor", "ss"; "sim", "dis"
+// the names of the command line and files: "unc", "wcor", "scor", "iscor", "ss", "ascor"; "sim",
+// "dis"
 std::string_view to_string(InstanceClass c);
 std::string_view to_string(CapacityKind c);
 std::optional<InstanceClass> parse_instance_class(std::string_view name);
 std::optional<CapacityKind> parse_capacity_kind(std::string_view name);
-// "unc|wcor|scor|iscor|ss" and "sim|dis", for help texts and error messages
+// "unc|wcor|scor|iscor|ss|ascor" and "sim|dis", for help texts and error messages
 std::string instance_class_names();
 // the class of a flag's value; throws dta::Error "FLAG: expected unc|wcor|..., got 'x'"
 InstanceClass instance_class_of_flag(std::string_view name, std::string_view flag);

@@ -76,6 +76,24 @@ TEST(InstanceGenerator, CorrelatedClassesFollowTheirFormulas) {
   EXPECT_NEAR((10 + kR) / 2.0, mean(ss.weights), 10.0);
 }
 
+TEST(InstanceGenerator, AlmostStronglyCorrelatedProfitsAreWithinTheirBand) {
+  const KnapsackInstance a =
+      generate_knapsack({.instance_class = InstanceClass::AlmostStronglyCorrelated, .n = kN, .range = kR, .seed = 5});
+  std::int64_t lowest = kR;
+  std::int64_t highest = -kR;
+  for (int i = 0; i < kN; ++i) {
+    const auto q = static_cast<std::size_t>(i);
+    ASSERT_GE(a.weights[q], 10);
+    ASSERT_LE(a.weights[q], kR);
+    lowest = std::min(lowest, a.profits[q] - a.weights[q]);
+    highest = std::max(highest, a.profits[q] - a.weights[q]);
+  }
+  // p - w in [R/10 - R/500, R/10 + R/500], both ends reached with n = 20000
+  EXPECT_EQ(kR / 10 - kR / 500, lowest);
+  EXPECT_EQ(kR / 10 + kR / 500, highest);
+  EXPECT_EQ(to_string(InstanceClass::AlmostStronglyCorrelated), "ascor");
+}
+
 TEST(InstanceGenerator, SimilarCapacitiesAreWithinFortyToSixtyPercent) {
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
     const MkpInstance mkp = generate_mkp({.n = 200, .m = 5, .range = kR, .seed = seed});
@@ -150,12 +168,13 @@ TEST(InstanceGenerator, AssignmentCosts) {
 
 TEST(InstanceGenerator, NamesAndBadOptions) {
   for (InstanceClass c : {InstanceClass::Uncorrelated, InstanceClass::WeaklyCorrelated, InstanceClass::StronglyCorrelated,
-                          InstanceClass::InverseStronglyCorrelated, InstanceClass::SubsetSum}) {
+                          InstanceClass::InverseStronglyCorrelated, InstanceClass::SubsetSum,
+                          InstanceClass::AlmostStronglyCorrelated}) {
     EXPECT_EQ(c, parse_instance_class(to_string(c)));
   }
   EXPECT_EQ(CapacityKind::Dissimilar, parse_capacity_kind("dis"));
   EXPECT_FALSE(parse_instance_class("strong").has_value());
-  EXPECT_EQ("unc|wcor|scor|iscor|ss", instance_class_names());
+  EXPECT_EQ("unc|wcor|scor|iscor|ss|ascor", instance_class_names());
   EXPECT_THROW(generate_knapsack({.n = 0}), Error);
   EXPECT_THROW(generate_knapsack({.m = 2}), Error);
   EXPECT_THROW(generate_knapsack({.range = 9}), Error);

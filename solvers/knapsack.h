@@ -19,7 +19,10 @@
 //   combo (Martello, Pisinger & Toth 1999) is added: a Lagrangian bound on capacity and on
 //   the most items a feasible solution holds (or the fewest items a better solution needs),
 //   with multipliers from a least-squares fit p ~ lambda w + mu, tightened per state; and the
-//   incumbent is improved by the best exchange of one item. Worst case pseudo-polynomial
+//   incumbent is improved by the best exchange of one item. When a large block of items shares
+//   the break item's efficiency (subset sum), one swap that fills the capacity exactly is
+//   looked up first, by a table over weights, and meets the Dantzig bound: the search then
+//   ends before it starts (docs/solvers.md#the-0-1-knapsack-against-combo). Worst case pseudo-polynomial
 //   (O(n c) states), in practice O(n) plus a small core. Node and time limits make it stop
 //   early with a valid bound (status Feasible). Known weak spot: strongly and inverse strongly
 //   correlated instances with a large range (R >= 10^4, few items per weight value) can take

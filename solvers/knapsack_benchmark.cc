@@ -104,6 +104,7 @@ int main(int argc, char** argv) {
       {InstanceClass::StronglyCorrelated, "scor"},
       {InstanceClass::InverseStronglyCorrelated, "iscor"},
       {InstanceClass::SubsetSum, "ss"},
+      {InstanceClass::AlmostStronglyCorrelated, "ascor"},
   };
   for (const auto& [c, name] : classes) {
     for (int n : {1000, 10000, 100000}) {

@@ -103,6 +103,7 @@ class CoreSolver {
   // would make fixed positions (first, middle, last) a bad pivot again and again
   Item pick_pivot(std::size_t lo, std::size_t hi);
   void greedy_incumbent();
+  void exact_fill_exchange();
   bool next_right_available();
   bool next_left_available();
   void refill(bool right);
@@ -183,6 +184,10 @@ class CoreSolver {
   std::int64_t outside_nodes_ = 0;  // nodes when S and the two weights were computed
   void scan_outside();
   void best_swap_incumbent();
+  // the block of items of the break item's efficiency, items_[block_lo_, block_hi_], when
+  // find_break ended on one (a flat bound); empty (block_hi_ < block_lo_) otherwise
+  std::size_t block_lo_ = 1;
+  std::size_t block_hi_ = 0;
 };
 
 Item CoreSolver::pick_pivot(std::size_t lo, std::size_t hi) {
@@ -252,6 +257,8 @@ void CoreSolver::find_break() {
       wsum += w_high;
       sorted_lo = i;
       sorted_hi = j - 1;
+      block_lo_ = i;
+      block_hi_ = j - 1;
       break;
     } else {
       if (j > lo) left_stack_.push_back({lo, j - 1});
@@ -260,9 +267,9 @@ void CoreSolver::find_break() {
     }
   }
   // the break item inside the sorted interval
+  // (wsum is the weight of items_[0, sorted_lo) on both ways out of the loop above)
   std::size_t pos = sorted_lo;
-  std::int64_t wcum = 0;
-  for (std::size_t q = 0; q < sorted_lo; ++q) wcum += items_[q].w;
+  std::int64_t wcum = wsum;
   while (wcum + items_[pos].w <= c_) {
     wcum += items_[pos].w;
     ++pos;
@@ -298,6 +305,52 @@ void CoreSolver::greedy_incumbent() {
   }
   z_ = value;
   best_hist_ = greedy_.empty() ? -1 : -2;
+}
+
+// On a flat bound (a large block of items share the break item's efficiency e, as all items
+// do in subset sum), the Dantzig bound pbar + e (c - wbar) is reached exactly by adding one
+// item of the block of weight c - wbar, or by swapping one item of the block in the break
+// solution for one outside it exactly c - wbar heavier: the profit grows by e (c - wbar). Such
+// a move is looked up in a table over the weights of the block's outside items (O(block +
+// weight range), only when the range is at most 4 times the block), before any search; when
+// it exists the incumbent meets the bound and the search ends at once.
+void CoreSolver::exact_fill_exchange() {
+  constexpr std::size_t kFlatBlock = 64;
+  if (block_hi_ < block_lo_ || block_hi_ - block_lo_ + 1 < kFlatBlock || b_ > block_hi_) return;
+  const std::int64_t room = c_ - wbar_;
+  // the Dantzig bound, and whether a move can reach it: e * room must be a whole profit
+  const i128 gain_num = static_cast<i128>(room) * break_item_.p;
+  if (gain_num % break_item_.w != 0) return;
+  const auto target_gain = static_cast<std::int64_t>(gain_num / break_item_.w);
+  if (room == 0 || pbar_ + target_gain <= z_) return;
+  std::int64_t wlo = std::numeric_limits<std::int64_t>::max();
+  std::int64_t whi = 0;
+  for (std::size_t q = b_; q <= block_hi_; ++q) {
+    wlo = std::min(wlo, items_[q].w);
+    whi = std::max(whi, items_[q].w);
+  }
+  const std::size_t outside = block_hi_ - b_ + 1;
+  if (whi - wlo > 4 * static_cast<std::int64_t>(outside)) return;
+  // first outside item of the block (in items_ order) of each weight
+  std::vector<std::int32_t> of_weight(static_cast<std::size_t>(whi - wlo + 1), -1);
+  for (std::size_t q = block_hi_ + 1; q-- > b_;) {
+    of_weight[static_cast<std::size_t>(items_[q].w - wlo)] = static_cast<std::int32_t>(q);
+  }
+  auto lookup = [&](std::int64_t w) -> std::int32_t {
+    return w < wlo || w > whi ? -1 : of_weight[static_cast<std::size_t>(w - wlo)];
+  };
+  std::int32_t add = lookup(room);
+  std::int32_t drop = -1;
+  for (std::size_t q = block_lo_; add < 0 && q < b_; ++q) {
+    add = lookup(room + items_[q].w);
+    if (add >= 0) drop = static_cast<std::int32_t>(q);
+  }
+  if (add < 0) return;
+  z_ = pbar_ + target_gain;
+  best_hist_ = -2;
+  greedy_.clear();
+  greedy_.push_back(items_[static_cast<std::size_t>(add)].idx);
+  if (drop >= 0) greedy_.push_back(items_[static_cast<std::size_t>(drop)].idx);
 }
 
 // bound test of Martello & Toth: an item outside the core can be fixed when the Dantzig bound
@@ -731,6 +784,7 @@ double CoreSolver::lp_value() {
 KnapsackResult CoreSolver::run() {
   find_break();
   greedy_incumbent();
+  exact_fill_exchange();
   states_.push_back({pbar_, wbar_, -1, static_cast<std::int32_t>(b_)});
   if (pbar_ > z_) {
     z_ = pbar_;

@@ -175,12 +175,14 @@ TEST_P(KnapsackBruteForce, CutoffKeepsTheOptimumOrBoundsIt) {
 INSTANTIATE_TEST_SUITE_P(Classes, KnapsackBruteForce,
                          ::testing::Values(InstanceClass::Uncorrelated, InstanceClass::WeaklyCorrelated,
                                            InstanceClass::StronglyCorrelated,
-                                           InstanceClass::InverseStronglyCorrelated, InstanceClass::SubsetSum));
+                                           InstanceClass::InverseStronglyCorrelated, InstanceClass::SubsetSum,
+                                           InstanceClass::AlmostStronglyCorrelated));
 
 // medium instances: the core algorithm against the DP (both exact, different methods)
 TEST(Knapsack, CoreMatchesDpOnMediumInstances) {
   for (InstanceClass c : {InstanceClass::Uncorrelated, InstanceClass::WeaklyCorrelated, InstanceClass::StronglyCorrelated,
-                          InstanceClass::InverseStronglyCorrelated, InstanceClass::SubsetSum}) {
+                          InstanceClass::InverseStronglyCorrelated, InstanceClass::SubsetSum,
+                          InstanceClass::AlmostStronglyCorrelated}) {
     for (int n : {50, 200, 500}) {
       for (std::uint64_t seed = 1; seed <= 4; ++seed) {
         GeneratorOptions g{.instance_class = c, .n = n, .range = 300, .seed = seed};

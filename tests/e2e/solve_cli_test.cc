@@ -82,7 +82,7 @@ TEST(SolveCli, BadFlagsAreErrors) {
   EXPECT_NE(0, run_dta({"solve", "kp", kSolverFiles + "small.kp", "--time-limit", "-1"}).exit_code);
   const CommandResult c = run_dta({"instance", "generate", "--class", "strong"});
   EXPECT_EQ(1, c.exit_code);
-  EXPECT_NE(std::string::npos, c.err.find("--class: expected unc|wcor|scor|iscor|ss, got 'strong'")) << c.err;
+  EXPECT_NE(std::string::npos, c.err.find("--class: expected unc|wcor|scor|iscor|ss|ascor, got 'strong'")) << c.err;
   // a single knapsack from an mkp file with two knapsacks
   const CommandResult m = run_dta({"solve", "kp", kSolverFiles + "restricted.mkp"});
   EXPECT_EQ(1, m.exit_code);
