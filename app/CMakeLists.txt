@@ -21,3 +21,6 @@ target_link_libraries(dta PRIVATE dta_sim)  # run, verify, utility
 target_link_libraries(dta PRIVATE dta_oracle)  # oracle, gap, hardness
 target_link_libraries(dta PRIVATE dta_tuning)  # tune, eval
 target_link_libraries(dta PRIVATE dta_plots)  # plot, bench --plots, replay
+if(TARGET dta_mpi)
+  add_dependencies(dta dta_mpi)  # the MPI plugin, loaded from the program's folder
+endif()

@@ -8,19 +8,20 @@
 
 #include "app/allocator_flags.h"
 #include "app/cli_util.h"
-#include "app/sim_flags.h"
 #include "app/commands.h"
-#include "benchmarks/suites.h"
-#include "plots/plots.h"
-#include "model/generator.h"
-#include "model/lists.h"
-#include "sim/allocator_registry.h"
-#include "sim/sim_setup.h"
+#include "app/sim_flags.h"
 #include "benchmarks/bench_results.h"
 #include "benchmarks/harness.h"
+#include "benchmarks/mpi_transport.h"
 #include "benchmarks/reproduction.h"
+#include "benchmarks/suites.h"
 #include "model/file_io.h"
+#include "model/generator.h"
+#include "model/lists.h"
+#include "plots/plots.h"
+#include "sim/allocator_registry.h"
 #include "sim/parallel.h"
+#include "sim/sim_setup.h"
 
 namespace dta::app {
 
@@ -59,6 +60,7 @@ struct BenchArgs {
   bool no_progress = false;
   bool quiet = false;
   bool plots = false;  // --plots: draw the charts into OUT/plots at the end
+  bool mpi = false;    // --mpi: use the MPI plugin even without a launcher's variables
   AllocatorFlags allocator;  // communication range and the baselines' parameters
 };
 
@@ -74,6 +76,9 @@ SuiteDef chosen_suite(const BenchArgs& a) {
 
 void run_bench_command(const BenchArgs& a, const GlobalOptions& global) {
   const auto t0 = std::chrono::steady_clock::now();
+  // under an MPI launcher: the job's ranks (docs/model.md#distributed-runs); finalized on return
+  const std::unique_ptr<Transport> mpi = open_mpi_transport(a.mpi);
+  const bool distributed = mpi != nullptr && mpi->size() > 1;
   const SuiteDef suite = chosen_suite(a);
   SuiteRunOptions opts;
   std::vector<std::string> plot_methods;  // PlotMethodNames.N of --config that name charts
@@ -91,6 +96,9 @@ void run_bench_command(const BenchArgs& a, const GlobalOptions& global) {
   apply_allocator_flags(a.allocator, opts.sim);
   HarnessOptions h;
   h.threads = a.threads;
+  // a rank is a process on a core of its own: one worker each unless --threads says otherwise
+  if (distributed && h.threads == 0) h.threads = 1;
+  if (distributed) h.transport = mpi.get();
   h.shard = parse_shard(a.shard);
   h.progress = !a.no_progress && !a.quiet;
   h.out_dir = a.out;
@@ -100,7 +108,16 @@ void run_bench_command(const BenchArgs& a, const GlobalOptions& global) {
   }
   const CapabilityData data = load_data(global);
   const BenchPlan plan = make_plan(suite, opts);
+  if (distributed && mpi->rank() == 0) {
+    print_on_sigterm("dta: error: bench " + suite.name +
+                     ": stopped by the MPI launcher (did a rank die?); the runs "
+                     "finished so far are in " +
+                     h.out_dir +
+                     "/runs.log: run the same command again, with any "
+                     "number of ranks, to resume\n");
+  }
   const HarnessReport r = run_bench(plan, data, make_runner(suite, opts, data), h);
+  if (distributed && mpi->rank() != 0) return;  // rank 0 writes and prints
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   // csv and json keep standard output to the data; the summary line goes to stderr then
   std::ostream& summary = a.format == "md" ? std::cout : std::cerr;
@@ -108,13 +125,19 @@ void run_bench_command(const BenchArgs& a, const GlobalOptions& global) {
   else if (a.format == "json") std::cout << r.outputs.aggregates_json;
   else if (!a.quiet) std::cout << r.outputs.tables_md << "\n";
   char line[512];
-  std::snprintf(line, sizeof line,
-                "bench %s: %zu runs (%zu run now, %zu resumed%s) in %.2f s wall time, %.0f runs/s on %d threads; "
-                "outputs in %s\n",
-                suite.name.c_str(), r.jobs, r.ran, r.resumed,
-                r.dropped_lines ? (", " + std::to_string(r.dropped_lines) + " torn log lines redone").c_str() : "",
-                wall, wall > 0.0 ? static_cast<double>(r.ran) / wall : 0.0,
-                worker_count(a.threads), h.out_dir.c_str());
+  const std::string workers = distributed ? std::to_string(r.ranks) + " MPI ranks x " +
+                                                std::to_string(h.threads) + " threads (" +
+                                                std::to_string(r.chunks) + " chunks handed out)"
+                                          : std::to_string(worker_count(a.threads)) + " threads";
+  std::snprintf(
+      line, sizeof line,
+      "bench %s: %zu runs (%zu run now, %zu resumed%s) in %.2f s wall time, %.0f runs/s on %s; "
+      "outputs in %s\n",
+      suite.name.c_str(), r.jobs, r.ran, r.resumed,
+      r.dropped_lines ? (", " + std::to_string(r.dropped_lines) + " torn log lines redone").c_str()
+                      : "",
+      wall, wall > 0.0 ? static_cast<double>(r.ran) / wall : 0.0, workers.c_str(),
+      h.out_dir.c_str());
   summary << line;
   if (a.plots) {
     PlotOptions po;
@@ -216,6 +239,10 @@ void add_bench_commands(CLI::App& root, const GlobalOptions& global) {
   bench->add_flag("--quiet", bench_args->quiet, "print only the final line: no tables, no progress line");
   bench->add_flag("--plots", bench_args->plots, "draw the study's charts into OUT/plots at the end (gnuplot; see `dta plot`)");
   add_allocator_flags(bench, bench_args->allocator);
+  bench->add_flag(
+      "--mpi", bench_args->mpi,
+      "spread the runs over the MPI job's ranks even when no launcher variable says so (under "
+      "mpirun or srun this is automatic); needs libdta_mpi.so next to dta");
   bench->callback([bench_args, &global] { run_bench_command(*bench_args, global); });
 
   // reproduce

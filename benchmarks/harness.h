@@ -21,10 +21,11 @@
 #include <string>
 #include <vector>
 
+#include "benchmarks/bench_results.h"
+#include "benchmarks/transport.h"
 #include "model/capability_data.h"
 #include "model/generator.h"
 #include "model/scenario.h"
-#include "benchmarks/bench_results.h"
 
 namespace dta {
 
@@ -68,6 +69,11 @@ struct HarnessOptions {
   std::string out_dir;         // where runs.log and the outputs go (created if missing)
   bool progress = true;        // a progress line on stderr, only when stderr is a terminal
   double sync_seconds = 2.0;   // interval between fdatasync calls on the log, > 0
+  // the job's ranks when the study is spread over processes (docs/model.md#distributed-runs):
+  // every rank calls run_bench with the same plan; rank 0 hands out chunks of scenarios, runs
+  // some itself on `threads` workers, and alone touches out_dir; the other ranks run what they
+  // are handed on `threads` workers each. Unset, or a job of one rank: this process alone.
+  Transport* transport = nullptr;
   // throws dta::Error naming the bad field
   void validate() const;
 };
@@ -79,11 +85,14 @@ struct HarnessReport {
   std::size_t dropped_lines = 0; // torn or corrupt log lines dropped (their jobs were run again)
   double wall_seconds = 0.0;     // of the whole call
   double run_seconds = 0.0;      // of the parallel part
-  BenchOutputs outputs;          // as written to out_dir
+  int ranks = 1;                 // processes of the job (transport's size)
+  std::size_t chunks = 0;        // chunks of scenarios handed to other ranks (rank 0)
+  BenchOutputs outputs;          // as written to out_dir (empty on ranks other than 0)
 };
 
 // Runs the plan's jobs in `options.shard` that the log does not hold yet, then writes the
-// outputs. Throws dta::Error if out_dir holds the log of a different plan.
+// outputs. Throws dta::Error if out_dir holds the log of a different plan, and, in a job of
+// several ranks, on every rank when any rank fails (rank 0's error names the failed rank).
 HarnessReport run_bench(const BenchPlan& plan, const CapabilityData& data, const JobRunner& runner,
                         const HarnessOptions& options);
 

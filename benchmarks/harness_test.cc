@@ -5,16 +5,22 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <memory>
 #include <sstream>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
-#include "model/error.h"
 #include "benchmarks/bench_results.h"
+#include "benchmarks/transport.h"
+#include "model/error.h"
 #include "sim/stats.h"
 
 namespace dta {
@@ -307,6 +313,157 @@ TEST(Harness, ARunnerErrorKeepsTheFinishedRows) {
   EXPECT_EQ(r.jobs - 19, static_cast<std::size_t>(g_calls.load()));
   run_bench(plan, data(), fake_run, options_for(tmp.sub("b")));
   expect_same_outputs(tmp.sub("a"), tmp.sub("b"));
+}
+
+// A job of `ranks` ranks over in-process threads (the transport of benchmarks/transport.h):
+// every rank calls run_bench with its plan and runner; what each returned or threw.
+struct RankOutcome {
+  HarnessReport report;
+  std::string error;  // empty: it returned
+};
+
+std::vector<RankOutcome> run_over_ranks(int ranks, const std::string& dir,
+                                        const std::function<JobRunner(int)>& runner_of,
+                                        const std::function<BenchPlan(int)>& plan_of = {}) {
+  ThreadTransportHub hub(ranks);
+  std::vector<RankOutcome> out(static_cast<std::size_t>(ranks));
+  std::vector<std::thread> threads;
+  for (int r = 0; r < ranks; ++r) {
+    threads.emplace_back([&, r] {
+      std::unique_ptr<Transport> t = hub.endpoint(r);
+      const BenchPlan plan = plan_of ? plan_of(r) : small_plan();
+      HarnessOptions o = options_for(dir);
+      o.transport = t.get();
+      try {
+        out[static_cast<std::size_t>(r)].report = run_bench(plan, data(), runner_of(r), o);
+      } catch (const Error& e) {
+        out[static_cast<std::size_t>(r)].error = e.what();
+      }
+    });
+  }
+  for (std::thread& t : threads) t.join();
+  return out;
+}
+
+// fake_run, slowed so that every rank gets work
+std::vector<std::optional<double>> slow_fake_run(const Scenario& s, std::size_t variant,
+                                                 std::uint64_t seed) {
+  std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  return fake_run(s, variant, seed);
+}
+
+std::vector<std::string> sorted_lines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  std::sort(lines.begin(), lines.end());
+  return lines;
+}
+
+TEST(HarnessRanks, AnyNumberOfRanksWritesTheBytesOfOneProcess) {
+  TempDir tmp;
+  const BenchPlan plan = small_plan();
+  run_bench(plan, data(), fake_run, options_for(tmp.sub("one")));
+  for (int ranks : {2, 3, 5}) {
+    const std::string dir = tmp.sub("ranks" + std::to_string(ranks));
+    const std::vector<RankOutcome> out =
+        run_over_ranks(ranks, dir, [](int) { return JobRunner(slow_fake_run); });
+    std::size_t ran = 0;
+    for (const RankOutcome& o : out) {
+      EXPECT_EQ("", o.error);
+      EXPECT_EQ(ranks, o.report.ranks);
+      ran += o.report.ran;
+    }
+    // rank 0 counts every rank's runs; the others ran some of them
+    EXPECT_EQ(plan.meta.jobs(), out[0].report.ran) << ranks << " ranks";
+    EXPECT_LT(ran - out[0].report.ran, plan.meta.jobs());  // the others ran part, rank 0 the rest
+    EXPECT_GT(out[0].report.chunks, 0u);
+    for (int r = 1; r < ranks; ++r) {
+      EXPECT_TRUE(out[static_cast<std::size_t>(r)].report.outputs.runs_csv.empty());
+      EXPECT_GT(out[static_cast<std::size_t>(r)].report.ran, 0u) << "rank " << r << " of " << ranks;
+    }
+    expect_same_outputs(tmp.sub("one"), dir);
+    EXPECT_EQ(sorted_lines(slurp(tmp.path / "one" / "runs.log")),
+              sorted_lines(slurp(fs::path(dir) / "runs.log")));
+  }
+}
+
+TEST(HarnessRanks, ResumesTheLogOfOneProcess) {
+  TempDir tmp;
+  const BenchPlan plan = small_plan();
+  run_bench(plan, data(), fake_run, options_for(tmp.sub("one")));
+  const std::string log = slurp(tmp.path / "one" / "runs.log");
+  // the header and 20 rows, then a torn row
+  std::size_t cut = 0;
+  for (int lines = 0; lines < 21; ++lines) cut = log.find('\n', cut) + 1;
+  const std::string dir = tmp.sub("resumed");
+  fs::create_directories(dir);
+  spit(fs::path(dir) / "runs.log", log.substr(0, cut + 9));
+  const std::vector<RankOutcome> out =
+      run_over_ranks(3, dir, [](int) { return JobRunner(slow_fake_run); });
+  EXPECT_EQ("", out[0].error);
+  EXPECT_EQ(20u, out[0].report.resumed);
+  EXPECT_EQ(1u, out[0].report.dropped_lines);
+  EXPECT_EQ(plan.meta.jobs() - 20, out[0].report.ran);
+  expect_same_outputs(tmp.sub("one"), dir);
+}
+
+TEST(HarnessRanks, ARankThatFailsStopsTheJobAndItsLogResumes) {
+  TempDir tmp;
+  const BenchPlan plan = small_plan();
+  run_bench(plan, data(), fake_run, options_for(tmp.sub("one")));
+  const std::string dir = tmp.sub("failed");
+  const std::vector<RankOutcome> out = run_over_ranks(3, dir, [](int rank) {
+    if (rank != 2) return JobRunner(slow_fake_run);
+    auto calls = std::make_shared<std::atomic<int>>(0);
+    return JobRunner([calls](const Scenario& s, std::size_t v, std::uint64_t seed) {
+      if (++*calls == 4) throw Error("simulated failure");
+      return slow_fake_run(s, v, seed);
+    });
+  });
+  // rank 0 names the rank and its error; every rank stops with an error
+  EXPECT_NE(std::string::npos, out[0].error.find("rank 2: simulated failure")) << out[0].error;
+  EXPECT_NE(std::string::npos, out[1].error.find("rank 1 stopped")) << out[1].error;
+  EXPECT_NE(std::string::npos, out[2].error.find("simulated failure")) << out[2].error;
+  EXPECT_FALSE(fs::exists(fs::path(dir) / "runs.csv"));
+  // the same study again, on one process, finishes from the log with the same bytes
+  const HarnessReport r = run_bench(plan, data(), fake_run, options_for(dir));
+  EXPECT_GT(r.resumed, 0u);
+  EXPECT_EQ(0u, r.dropped_lines);
+  expect_same_outputs(tmp.sub("one"), dir);
+}
+
+TEST(HarnessRanks, ARankOfAnotherStudyStopsTheJob) {
+  TempDir tmp;
+  const std::vector<RankOutcome> out = run_over_ranks(
+      2, tmp.sub("mixed"), [](int) { return JobRunner(slow_fake_run); },
+      [](int rank) { return small_plan(rank == 0 ? 5 : 6); });
+  EXPECT_NE(std::string::npos, out[0].error.find("rank 1 runs another study")) << out[0].error;
+  EXPECT_NE(std::string::npos, out[1].error.find("rank 1 stopped")) << out[1].error;
+  EXPECT_FALSE(fs::exists(fs::path(tmp.sub("mixed")) / "runs.csv"));
+}
+
+TEST(ThreadTransport, KeepsTheOrderOfOneSendersMessages) {
+  ThreadTransportHub hub(3);
+  std::unique_ptr<Transport> a = hub.endpoint(1), b = hub.endpoint(2), zero = hub.endpoint(0);
+  EXPECT_EQ(3, zero->size());
+  EXPECT_EQ(2, b->rank());
+  a->send(0, "a1");
+  b->send(0, "b1");
+  a->send(0, "a2");
+  std::vector<std::string> from_a;
+  for (int i = 0; i < 3; ++i) {
+    const TransportMessage m = receive_blocking(*zero);
+    if (m.from == 1)
+      from_a.push_back(m.bytes);
+    else
+      EXPECT_EQ("b1", m.bytes);
+  }
+  EXPECT_EQ((std::vector<std::string>{"a1", "a2"}), from_a);
+  EXPECT_FALSE(zero->receive(std::chrono::milliseconds(1)).has_value());
+  EXPECT_THROW(a->send(3, "x"), Error);
+  EXPECT_THROW(hub.endpoint(-1), Error);
+  EXPECT_THROW(ThreadTransportHub(0), Error);
 }
 
 TEST(BenchResults, RowsRoundTrip) {

@@ -7,7 +7,7 @@ target_link_libraries(dta_e2e_support PUBLIC GTest::gtest PRIVATE dta_build_flag
 dta_add_test(e2e_test
   SOURCES e2e/scenario_cli_test.cc e2e/solve_cli_test.cc e2e/solve_lap_cli_test.cc e2e/bench_cli_test.cc e2e/bench_grid_cli_test.cc e2e/run_cli_test.cc e2e/tune_cli_test.cc e2e/oracle_cli_test.cc e2e/bad_input_test.cc
           e2e/replay_cli_test.cc e2e/allocator_flags_cli_test.cc e2e/allocator_registry_cli_test.cc e2e/ids_cli_test.cc
-           e2e/setting_cli_test.cc e2e/schema_cli_test.cc e2e/progress_cli_test.cc
+           e2e/setting_cli_test.cc e2e/schema_cli_test.cc e2e/progress_cli_test.cc e2e/mpi_cli_test.cc
   LIBS dta_e2e_support dta_model dta_solvers dta_sim dta_benchmarks nlohmann_json::nlohmann_json
   LABELS threaded)  # bench, tune, run and gap with --threads 2
 add_dependencies(e2e_test dta robot_api_example)
@@ -19,6 +19,20 @@ target_compile_options(dta_kill_at PRIVATE -Wall -Wextra $<$<BOOL:${DTA_WERROR}>
 target_link_libraries(dta_kill_at PRIVATE ${CMAKE_DL_LIBS})
 add_dependencies(e2e_test dta_kill_at)
 target_compile_definitions(e2e_test PRIVATE DTA_KILL_AT="$<TARGET_FILE:dta_kill_at>")
+
+# MPI (docs/model.md#distributed-runs): mpirun and the plugin, when they are there; the tests
+# that need them skip, saying which is missing, when they are not
+find_program(DTA_MPIRUN_PROGRAM mpirun)
+set(dta_mpirun "")
+if(DTA_MPIRUN_PROGRAM)
+  set(dta_mpirun "${DTA_MPIRUN_PROGRAM}")
+endif()
+set(dta_mpi_plugin "")
+if(TARGET dta_mpi)
+  set(dta_mpi_plugin "$<TARGET_FILE:dta_mpi>")
+  add_dependencies(e2e_test dta_mpi)
+endif()
+target_compile_definitions(e2e_test PRIVATE DTA_MPIRUN="${dta_mpirun}" DTA_MPI_PLUGIN_FILE="${dta_mpi_plugin}")
 
 # crash safety: `dta bench` (a reduced suite, 1 and 2 threads) and `dta tune` (tiny budget)
 # SIGKILLed 50 times each at progress points (after k log rows, some with a torn row, or before

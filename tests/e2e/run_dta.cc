@@ -171,6 +171,14 @@ CommandResult run_dta(const std::vector<std::string>& args, const std::string& s
 
 CommandResult run_dta_with_env(const std::vector<std::string>& env, const std::vector<std::string>& args,
                                const std::string& stdin_text) {
+  std::vector<std::string> command_line{DTA_BINARY};
+  command_line.insert(command_line.end(), args.begin(), args.end());
+  return run_program(env, command_line, stdin_text);
+}
+
+CommandResult run_program(const std::vector<std::string>& env,
+                          const std::vector<std::string>& command_line,
+                          const std::string& stdin_text) {
   std::string dir = temp_dir();
   std::string in_path = dir + "/stdin", out_path = dir + "/stdout", err_path = dir + "/stderr";
   write_file(in_path, stdin_text);
@@ -180,8 +188,8 @@ CommandResult run_dta_with_env(const std::vector<std::string>& env, const std::v
     for (const std::string& e : env) line += " " + shell_quote(e);
     line += " ";
   }
-  line += shell_quote(DTA_BINARY);
-  for (const std::string& a : args) line += " " + shell_quote(a);
+  for (std::size_t i = 0; i < command_line.size(); ++i)
+    line += (i ? " " : "") + shell_quote(command_line[i]);
   std::string cmd = line + " <" + shell_quote(in_path) + " >" + shell_quote(out_path) + " 2>" + shell_quote(err_path);
   int status = std::system(cmd.c_str());
   CommandResult r;

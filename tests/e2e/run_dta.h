@@ -38,6 +38,12 @@ CommandResult run_dta(const std::vector<std::string>& args, const std::string& s
 CommandResult run_dta_with_env(const std::vector<std::string>& env, const std::vector<std::string>& args,
                                const std::string& stdin_text = "");
 
+// Runs any program: `command_line` (the program, then its arguments, each shell-quoted) with
+// environment settings ("NAME=value") added, optionally with `stdin_text` as input.
+CommandResult run_program(const std::vector<std::string>& env,
+                          const std::vector<std::string>& command_line,
+                          const std::string& stdin_text = "");
+
 // The first `lines` lines of `text`, each indented, and how many more there were.
 std::string first_lines(const std::string& text, int lines);
 
