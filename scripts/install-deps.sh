@@ -23,6 +23,7 @@ packages=(
   gnuplot-nox            # dta plot: the study's charts
   chromium               # replay_test: the replay page in headless Chromium (large, ~100 MB installed)
   clang libclang-rt-14-dev  # scripts/fuzz.sh: the libFuzzer targets (clang 14 and its fuzzer runtime)
+  libopenmpi-dev openmpi-bin  # Open MPI 4.1: libdta_mpi.so and mpirun (docs/model.md#distributed-runs)
   r-cran-irace           # irace 3.5, with R's core (~45 MB installed): the irace_example test of examples/irace/
 )
 

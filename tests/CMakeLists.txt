@@ -33,6 +33,13 @@ if(TARGET dta_mpi)
   add_dependencies(e2e_test dta_mpi)
 endif()
 target_compile_definitions(e2e_test PRIVATE DTA_MPIRUN="${dta_mpirun}" DTA_MPI_PLUGIN_FILE="${dta_mpi_plugin}")
+# a rank of an MPI bench job SIGKILLed (twice, a worker and rank 0): the job fails with a clear
+# message and no output file, and resuming with another number of ranks, then with one process,
+# ends with the bytes of an uninterrupted run; skipped (77) without mpirun or the plugin
+add_test(NAME mpi_kill_resume
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/harness/mpi_kill_resume.sh $<TARGET_FILE:dta> "${dta_mpirun}"
+          ${CMAKE_CURRENT_BINARY_DIR}/mpi_kill_resume)
+set_tests_properties(mpi_kill_resume PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 LABELS threaded)
 
 # crash safety: `dta bench` (a reduced suite, 1 and 2 threads) and `dta tune` (tiny budget)
 # SIGKILLed 50 times each at progress points (after k log rows, some with a torn row, or before
