@@ -40,6 +40,12 @@ add_test(NAME mpi_kill_resume
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/harness/mpi_kill_resume.sh $<TARGET_FILE:dta> "${dta_mpirun}"
           ${CMAKE_CURRENT_BINARY_DIR}/mpi_kill_resume)
 set_tests_properties(mpi_kill_resume PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 LABELS threaded)
+# examples/slurm/ without Slurm: the array tasks with Slurm's variables set, the merge, the
+# submission against a stand-in sbatch, the MPI job through a stand-in srun (with mpirun)
+add_test(NAME slurm_examples
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/harness/slurm_examples.sh $<TARGET_FILE:dta> ${PROJECT_SOURCE_DIR}/examples/slurm
+          ${CMAKE_CURRENT_BINARY_DIR}/slurm_examples "${dta_mpirun}")
+set_tests_properties(slurm_examples PROPERTIES TIMEOUT 300 LABELS threaded)
 
 # crash safety: `dta bench` (a reduced suite, 1 and 2 threads) and `dta tune` (tiny budget)
 # SIGKILLed 50 times each at progress points (after k log rows, some with a torn row, or before
