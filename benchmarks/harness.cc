@@ -164,6 +164,18 @@ HarnessReport run_worker_rank(const BenchPlan& plan, const CapabilityData& data,
   return report;
 }
 
+// Answers the next message of every other rank with X (the job failed); best effort, as it
+// runs while an error is on its way out.
+void release_ranks(Transport& transport) noexcept {
+  try {
+    for (int told = 1; told < transport.size(); ++told) {
+      const TransportMessage m = receive_blocking(transport);
+      transport.send(m.from, "X");
+    }
+  } catch (...) {  // the transport itself failed: the launcher ends the job
+  }
+}
+
 // Rank 0 of a job of several ranks: hands the groups out in their order, one at a time to its
 // own `threads` workers (run_local) and in chunks to the other ranks, whose rows it checks and
 // gives to `store`, until every rank has been told to stop. Returns the chunks handed out.
@@ -365,6 +377,15 @@ HarnessReport run_bench(const BenchPlan& plan, const CapabilityData& data, const
       options.transport != nullptr && options.transport->size() > 1 ? options.transport : nullptr;
   if (transport != nullptr && transport->rank() != 0)
     return run_worker_rank(plan, data, runner, options, *transport);
+  // rank 0 failing before it hands out work (a folder of another study, a lock held) still
+  // answers every other rank, which waits for its first chunk, so that none waits forever
+  struct ReleaseRanks {
+    Transport* transport;
+    bool done;
+    ~ReleaseRanks() {
+      if (!done) release_ranks(*transport);
+    }
+  } release{transport, transport == nullptr};
   const BenchMeta& meta = plan.meta;
   const std::size_t nv = meta.variants.size();
   make_output_folder(options.out_dir);
@@ -475,6 +496,7 @@ HarnessReport run_bench(const BenchPlan& plan, const CapabilityData& data, const
     if (transport == nullptr) {
       parallel_for(groups.size(), options.threads, [&](std::size_t gi) { run_group(groups[gi]); });
     } else {
+      release.done = true;  // from here the coordinator answers them, failure or not
       report.chunks = coordinate(plan, groups, options.threads, *transport, run_group,
                                  [&](std::string_view text, RunRow r) {
                                    log.append(text);

@@ -443,6 +443,17 @@ TEST(HarnessRanks, ARankOfAnotherStudyStopsTheJob) {
   EXPECT_FALSE(fs::exists(fs::path(tmp.sub("mixed")) / "runs.csv"));
 }
 
+TEST(HarnessRanks, RankZeroFailingBeforeItHandsOutWorkReleasesTheOthers) {
+  TempDir tmp;
+  // the folder holds another study's log: rank 0 refuses it before any chunk
+  run_bench(small_plan(6), data(), fake_run, options_for(tmp.sub("other")));
+  const std::vector<RankOutcome> out =
+      run_over_ranks(3, tmp.sub("other"), [](int) { return JobRunner(slow_fake_run); });
+  EXPECT_NE(std::string::npos, out[0].error.find("holds runs of another study")) << out[0].error;
+  EXPECT_NE(std::string::npos, out[1].error.find("rank 1 stopped")) << out[1].error;
+  EXPECT_NE(std::string::npos, out[2].error.find("rank 2 stopped")) << out[2].error;
+}
+
 TEST(ThreadTransport, KeepsTheOrderOfOneSendersMessages) {
   ThreadTransportHub hub(3);
   std::unique_ptr<Transport> a = hub.endpoint(1), b = hub.endpoint(2), zero = hub.endpoint(0);
