@@ -18,6 +18,10 @@ target_link_libraries(dta_benchmarks PUBLIC dta_sim PRIVATE nlohmann_json::nlohm
 if(DTA_BUILD_BENCHMARKS)
   add_executable(sim_benchmark sim_benchmark.cc)
   target_link_libraries(sim_benchmark PRIVATE dta_sim benchmark::benchmark dta_build_flags)
+  # the column generation route bound on the gap study's scenarios (a table, not a ctest)
+  add_executable(route_cg_study route_cg_study.cc)
+  target_link_libraries(route_cg_study PRIVATE dta_benchmarks dta_build_flags)
+  target_compile_definitions(route_cg_study PRIVATE DTA_DATA_DIR="${DTA_DATA_DIR}")
 endif()
 
 if(DTA_BUILD_TESTS)

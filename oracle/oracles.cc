@@ -121,11 +121,7 @@ solvers::RouteInstance route_model(const Scenario& scenario, const UtilityFuncti
   const std::vector<Task>& tasks = scenario.tasks();
   const std::vector<Robot>& robots = scenario.robots();
   const std::size_t n = tasks.size(), m = robots.size();
-  if (n > sz(solvers::kRouteMaxNodes) || m > sz(solvers::kRouteMaxVehicles)) {
-    throw Error("route model: " + std::to_string(n) + " tasks and " + std::to_string(m) +
-                " robots, beyond the exact DP's limit of " + std::to_string(solvers::kRouteMaxNodes) + " tasks and " +
-                std::to_string(solvers::kRouteMaxVehicles) + " robots");
-  }
+  // (any size: the exact DP checks its own limits, route_cg.h takes any)
   if (!options.model.capacities.empty() && options.model.capacities.size() != m) {
     throw Error("oracle options: capacities must have one entry per robot");
   }

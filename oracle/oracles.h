@@ -94,7 +94,8 @@ enum class RouteSemantics {
   KsExecutable,  // tasks in the order they appeared, leaving only once one has appeared: KS plans
 };
 
-// the route model of the scenario (see the file comment); for tests and `dta gap`
+// the route model of the scenario (see the file comment), of any size; for tests, `dta gap` and
+// the column generation bound (solvers/route_cg.h)
 solvers::RouteInstance route_model(const Scenario& scenario, const UtilityFunction& utility,
                                    const OracleOptions& options, RouteSemantics semantics);
 

@@ -22,6 +22,7 @@ add_library(dta_solvers STATIC
   mkp_dw.cc
   gap.cc
   route_dp.cc
+  route_cg.cc
   result_format.cc
 )
 target_include_directories(dta_solvers PUBLIC ${PROJECT_SOURCE_DIR})
@@ -43,7 +44,7 @@ if(DTA_BUILD_TESTS)
       assignment_io_test.cc
     LIBS dta_solvers)
   dta_add_test(mkp_test SOURCES mkp_test.cc mkp_dw_test.cc mkp_dw_fixing_test.cc LIBS dta_solvers)
-  dta_add_test(gap_route_test SOURCES gap_test.cc route_dp_test.cc LIBS dta_solvers)
+  dta_add_test(gap_route_test SOURCES gap_test.cc route_dp_test.cc route_cg_test.cc LIBS dta_solvers)
 endif()
 
 # 0-1 knapsack, instance files and generator

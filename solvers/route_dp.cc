@@ -109,6 +109,11 @@ void validate(const RouteInstance& ri) {
     throw Error("route instance: " + std::to_string(ri.vehicles.size()) + " vehicles, the exact DP takes at most " +
                 std::to_string(kRouteMaxVehicles));
   }
+  validate_shape(ri);
+}
+
+void validate_shape(const RouteInstance& ri) {
+  const int n = ri.nodes();
   if (ri.release.size() != ri.profits.size()) throw Error("route instance: release and profits differ in size");
   if (!ri.order.empty() && ri.order.size() != ri.profits.size()) throw Error("route instance: order needs one rank per node");
   for (int i = 0; i < n; ++i) {

@@ -76,6 +76,9 @@ inline constexpr int kRouteMaxVehicles = 8;
 // Throws dta::Error on a malformed instance (sizes, negative values, NaN) or one beyond the
 // limits above.
 void validate(const RouteInstance& instance);
+// The same checks of a well-formed instance without the DP's size limits (for solvers that
+// take any size, route_cg.h).
+void validate_shape(const RouteInstance& instance);
 
 RouteResult solve_routes(const RouteInstance& instance);
 
