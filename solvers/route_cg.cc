@@ -651,7 +651,7 @@ RouteCgResult route_cg_bound(const RouteInstance& ri, const RouteCgOptions& opt)
   std::vector<std::int64_t> lam(sz(n), 0), rp(sz(n));
   std::vector<double> pi(sz(n), 0.0), mu(sz(m), 0.0);
   i128 best_L = -1;
-  bool converged = false, limit = false;
+  bool converged = false, limit = false, bound_lowered = false;
   // one pricing round at multipliers lam: the lagrangian value, and the routes of positive
   // reduced profit at the duals (pi, mu) added to the master; returns how many were added
   auto round = [&]() {
@@ -707,11 +707,42 @@ RouteCgResult route_cg_bound(const RouteInstance& ri, const RouteCgOptions& opt)
         }
       }
     }
-    if (exact && (best_L < 0 || L < best_L)) best_L = L;
+    if (exact && (best_L < 0 || L < best_L)) {
+      best_L = L;
+      bound_lowered = true;
+    }
     return added;
   };
   auto out_of_time = [&]() {
     return opt.time_limit_seconds > 0 && internal::seconds_since(t0) >= opt.time_limit_seconds;
+  };
+  // (and never above the profit of the nodes some vehicle may serve)
+  std::int64_t eligible = 0;
+  for (int i = 0; i < n; ++i) {
+    bool some = false;
+    for (int k = 0; k < m && !some; ++k) {
+      some = std::binary_search(data[sz(k)].nodes.begin(), data[sz(k)].nodes.end(), i);
+    }
+    if (some) eligible += ri.profits[sz(i)];
+  }
+  auto bound_now = [&]() { return std::min(eligible, static_cast<std::int64_t>(best_L / S)); };
+  // the best plan so far and its value; packed again whenever an exact round lowered the bound
+  std::vector<std::vector<int>> plan(sz(m));
+  std::int64_t plan_value = -1;
+  auto repack = [&]() {
+    std::vector<double> x(cols.size(), 0.0);
+    if (r.rounds > 0) {
+      for (std::size_t c = 0; c < cols.size(); ++c) x[c] = master.x(static_cast<int>(c));
+    }
+    std::vector<std::vector<int>> routes = pack(ri, cols, x, opt.pack_node_limit);
+    std::int64_t value = 0;
+    for (const std::vector<int>& route : routes) {
+      for (int i : route) value += ri.profits[sz(i)];
+    }
+    if (value > plan_value) {
+      plan_value = value;
+      plan = std::move(routes);
+    }
   };
   // round 0: multipliers 0, every vehicle's best route on its own
   if (round() == 0) converged = !limit;
@@ -726,6 +757,7 @@ RouteCgResult route_cg_bound(const RouteInstance& ri, const RouteCgOptions& opt)
     }
     for (int k = 0; k < m; ++k) mu[sz(k)] = master.dual(n + k);
     limit = false;
+    bound_lowered = false;
     if (round() == 0) {
       // no route priced out: the LP is optimal, unless a pricing stopped at its limit (then the
       // same duals would come again)
@@ -738,27 +770,18 @@ RouteCgResult route_cg_bound(const RouteInstance& ri, const RouteCgOptions& opt)
       converged = true;
       break;
     }
-  }
-  // (and never above the profit of the nodes some vehicle may serve)
-  std::int64_t eligible = 0;
-  for (int i = 0; i < n; ++i) {
-    bool some = false;
-    for (int k = 0; k < m && !some; ++k) {
-      some = std::binary_search(data[sz(k)].nodes.begin(), data[sz(k)].nodes.end(), i);
+    // a plan worth the bound ends the search (proven)
+    if (bound_lowered) {
+      repack();
+      if (plan_value >= bound_now()) break;
     }
-    if (some) eligible += ri.profits[sz(i)];
   }
-  r.bound = std::min(eligible, static_cast<std::int64_t>(best_L / S));
+  r.bound = bound_now();
   r.columns = static_cast<std::int64_t>(cols.size());
-  std::vector<double> x(cols.size(), 0.0);
-  if (r.rounds > 0) {
-    for (std::size_t c = 0; c < cols.size(); ++c) x[c] = master.x(static_cast<int>(c));
-  }
-  r.routes = pack(ri, cols, x, opt.pack_node_limit);
-  for (int k = 0; k < m; ++k) {
-    for (int i : r.routes[sz(k)]) r.plan_value += ri.profits[sz(i)];
-    r.completion[sz(k)] = completions(ri, k, r.routes[sz(k)]);
-  }
+  if (plan_value < r.bound) repack();
+  r.routes = plan;
+  r.plan_value = plan_value;
+  for (int k = 0; k < m; ++k) r.completion[sz(k)] = completions(ri, k, r.routes[sz(k)]);
   if (r.plan_value >= r.bound) {
     r.status = RouteCgStatus::Proven;
   } else if (converged) {

@@ -50,9 +50,9 @@ namespace dta::solvers {
 
 struct RouteCgOptions {
   int max_rounds = 200;                   // master solves at most (0: the bound of lambda = 0 only)
-  std::int64_t label_limit = 200'000;     // labels per vehicle and exact pricing, >= 1
+  std::int64_t label_limit = 100'000;     // labels per vehicle and exact pricing, >= 1
   double time_limit_seconds = 0.0;        // wall time (0: none); results then depend on the machine
-  int ng_size = 8;                        // ng-neighbourhood size, >= 1 (>= nodes: elementary)
+  int ng_size = 4;                        // ng-neighbourhood size, >= 1 (>= nodes: elementary)
   int columns_per_pricing = 5;            // positive routes a vehicle's pricing adds at most, >= 1
   std::int64_t pack_node_limit = 20'000;  // nodes of the plan's search over the columns, >= 1
   void validate() const;                  // throws dta::Error naming the bad field
