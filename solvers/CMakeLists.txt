@@ -23,6 +23,7 @@ add_library(dta_solvers STATIC
   lp_engines.cc
   gap.cc
   route_dp.cc
+  route_cg.cc
   result_format.cc
 )
 target_include_directories(dta_solvers PUBLIC ${PROJECT_SOURCE_DIR})
@@ -63,7 +64,7 @@ if(DTA_BUILD_TESTS)
   # the plugin loader: its own program, since a loaded plugin stays for the process's life
   dta_add_test(lp_engines_test SOURCES lp_engines_test.cc LIBS dta_solvers)
   dta_add_test(mkp_test SOURCES mkp_test.cc mkp_dw_test.cc mkp_dw_fixing_test.cc LIBS dta_solvers)
-  dta_add_test(gap_route_test SOURCES gap_test.cc route_dp_test.cc LIBS dta_solvers)
+  dta_add_test(gap_route_test SOURCES gap_test.cc route_dp_test.cc route_cg_test.cc LIBS dta_solvers)
 endif()
 
 # 0-1 knapsack, instance files and generator
