@@ -1,4 +1,4 @@
-// Internal to the solvers (lp_bound.cc, mkp_dw.cc); not part of the public API.
+// Internal to the solvers (lp_bound.cc, mkp_dw.cc, route_cg.cc); not part of the public API.
 //
 // The two LP engines, Ipopt (solve_lp) and Clp (the column-generation master of mkp_dw), live
 // in a plugin, libdta_lp_engines.so, that is loaded on first use: linking them into every
@@ -21,7 +21,7 @@
 namespace dta::solvers::lp_plugin {
 
 // bumped whenever a class below changes; the loader refuses a plugin of another version
-inline constexpr int kAbiVersion = 1;
+inline constexpr int kAbiVersion = 2;
 
 // what an Ipopt solve ended with
 enum class IpoptOutcome {
@@ -31,12 +31,14 @@ enum class IpoptOutcome {
   Failed,      // initialisation or the solve failed outright; `message` says how
 };
 
-// the column-generation master: max sum profit_c x_c, each row sum x_c <= 1, 0 <= x_c <= 1
+// the column-generation master: max sum profit_c x_c, each row sum a_rc x_c <= 1, 0 <= x_c <= 1
+// (mkp_dw's columns have a_rc in {0, 1}; route_cg's ng-routes may visit a task more than once)
 class DwMaster {
  public:
   virtual ~DwMaster() = default;
-  // a new column with a 1 in each of `rows` (count entries) and objective `profit`
-  virtual void add_column(int count, const int* rows, double profit) = 0;
+  // a new column with coefficients[i] (1 for each when coefficients is null) in rows[i], i <
+  // count, and objective `profit`
+  virtual void add_column(int count, const int* rows, const double* coefficients, double profit) = 0;
   // re-solves from the last basis (primal simplex); false if no proven optimum
   virtual bool solve() = 0;
   virtual double value() const = 0;

@@ -187,7 +187,7 @@ IpoptOutcome solve_with_ipopt(const SparseLp& lp, const IpoptOptions& options, L
   return outcome;
 }
 
-// the master as a Clp simplex: rows sum x <= 1, maximisation, log silenced
+// the master as a Clp simplex: rows sum a x <= 1, maximisation, log silenced
 class ClpMaster final : public DwMaster {
  public:
   explicit ClpMaster(int rows) {
@@ -200,9 +200,12 @@ class ClpMaster final : public DwMaster {
     lp_.setOptimizationDirection(-1.0);
   }
 
-  void add_column(int count, const int* rows, double profit) override {
-    ones_.assign(static_cast<std::size_t>(count), 1.0);
-    lp_.addColumn(count, rows, ones_.data(), 0.0, 1.0, profit);
+  void add_column(int count, const int* rows, const double* coefficients, double profit) override {
+    if (coefficients == nullptr) {
+      ones_.assign(static_cast<std::size_t>(count), 1.0);
+      coefficients = ones_.data();
+    }
+    lp_.addColumn(count, rows, coefficients, 0.0, 1.0, profit);
   }
 
   bool solve() override {

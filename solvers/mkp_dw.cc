@@ -104,7 +104,7 @@ class Master {
     rows_.clear();
     for (int i : col.items) rows_.push_back(i);
     rows_.push_back(n_ + col.knapsack);
-    lp_->add_column(static_cast<int>(rows_.size()), rows_.data(), static_cast<double>(col.profit));
+    lp_->add_column(static_cast<int>(rows_.size()), rows_.data(), nullptr, static_cast<double>(col.profit));
   }
 
   // solves from the last basis; false if Clp did not reach an optimum

@@ -1,18 +1,18 @@
-// Column generation bound of the relaxed route model (Clp master, labelling pricing with
-// ng-routes) and the plan packed from its routes; docs/model.md#route-bound-by-column-generation.
+// Column generation bound of the relaxed route model (Clp master through the LP plugin,
+// labelling pricing with ng-routes) and the plan packed from its routes;
+// docs/model.md#route-bound-by-column-generation.
 #include "solvers/route_cg.h"
-
-#include <ClpSimplex.hpp>
-#include <CoinFinite.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <numeric>
 #include <queue>
 #include <string>
 
 #include "model/error.h"
+#include "solvers/lp_engines.h"
 #include "solvers/solver_util.h"
 
 namespace dta::solvers {
@@ -397,15 +397,9 @@ struct Column {
 
 class Master {
  public:
-  Master(int nodes, int vehicles) : n_(nodes) {
-    lp_.setLogLevel(0);
-    lp_.resize(nodes + vehicles, 0);
-    for (int r = 0; r < nodes + vehicles; ++r) {
-      lp_.setRowLower(r, -COIN_DBL_MAX);
-      lp_.setRowUpper(r, 1.0);
-    }
-    lp_.setOptimizationDirection(-1.0);
-  }
+  // rows: one per task, then one per robot (each row's sum at most 1)
+  Master(int nodes, int vehicles)
+      : n_(nodes), lp_(lp_plugin::engines().new_dw_master(nodes + vehicles)) {}
   void add(const Column& c) {
     rows_.clear();
     coef_.clear();
@@ -420,20 +414,16 @@ class Master {
     }
     rows_.push_back(n_ + c.vehicle);
     coef_.push_back(1.0);
-    lp_.addColumn(static_cast<int>(rows_.size()), rows_.data(), coef_.data(), 0.0, 1.0,
-                  static_cast<double>(c.profit));
+    lp_->add_column(static_cast<int>(rows_.size()), rows_.data(), coef_.data(), static_cast<double>(c.profit));
   }
-  bool solve() {
-    lp_.primal();
-    return lp_.isProvenOptimal();
-  }
-  double value() const { return lp_.objectiveValue(); }
-  double dual(int r) const { return std::max(0.0, lp_.dualRowSolution()[r]); }
-  double x(int c) const { return lp_.primalColumnSolution()[c]; }
+  bool solve() { return lp_->solve(); }
+  double value() const { return lp_->value(); }
+  double dual(int r) const { return std::max(0.0, lp_->dual(r)); }
+  double x(int c) const { return lp_->x(c); }
 
  private:
   int n_;
-  ClpSimplex lp_;
+  std::unique_ptr<lp_plugin::DwMaster> lp_;
   std::vector<int> rows_;
   std::vector<double> coef_;
 };
