@@ -21,6 +21,7 @@
 #include "benchmarks/bench_results.h"
 #include "benchmarks/transport.h"
 #include "model/error.h"
+#include "model/test_util.h"
 #include "sim/stats.h"
 
 namespace dta {
@@ -352,13 +353,7 @@ std::vector<std::optional<double>> slow_fake_run(const Scenario& s, std::size_t 
   return fake_run(s, variant, seed);
 }
 
-std::vector<std::string> sorted_lines(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  std::sort(lines.begin(), lines.end());
-  return lines;
-}
+using testing_util::sorted_lines;
 
 TEST(HarnessRanks, AnyNumberOfRanksWritesTheBytesOfOneProcess) {
   TempDir tmp;

@@ -15,6 +15,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "solvers/lp_bound.h"
 
@@ -64,5 +65,26 @@ using EntryPoint = const Engines* (*)(int abi_version);
 // the engines, loading the plugin on the first call (thread-safe); throws dta::Error when it
 // cannot be found or loaded
 const Engines& engines();
+
+// The master of a column generation over packing rows (mkp_dw: items and knapsacks; route_cg:
+// tasks and robots) in the plugin's simplex, with the duals as the bounds need them.
+class PackingMaster {
+ public:
+  explicit PackingMaster(int rows) : lp_(engines().new_dw_master(rows)) {}
+  // a column with coefficients[i] (1 for each when null) in rows[i]
+  void add_column(const std::vector<int>& rows, const std::vector<double>* coefficients, double profit) {
+    lp_->add_column(static_cast<int>(rows.size()), rows.data(), coefficients ? coefficients->data() : nullptr,
+                    profit);
+  }
+  // re-solves from the last basis; false if the simplex did not reach an optimum
+  bool solve() { return lp_->solve(); }
+  double value() const { return lp_->value(); }
+  // dual of row r, >= 0 for a <= row of the maximisation (the simplex may report -0 or -1e-12)
+  double dual(int r) const { return lp_->dual(r) > 0.0 ? lp_->dual(r) : 0.0; }
+  double x(int c) const { return lp_->x(c); }
+
+ private:
+  std::unique_ptr<DwMaster> lp_;
+};
 
 }  // namespace dta::solvers::lp_plugin

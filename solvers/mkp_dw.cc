@@ -95,29 +95,20 @@ std::vector<std::vector<int>> group_members(const std::vector<int>& group) {
 }
 
 // the master LP: one row per item, then one per knapsack, all <= 1; maximised
-class Master {
+class Master : public lp_plugin::PackingMaster {
  public:
   // Clp runs in the LP-engines plugin, loaded on first use (solvers/lp_engines.h)
-  Master(int items, int knapsacks) : n_(items), lp_(lp_plugin::engines().new_dw_master(items + knapsacks)) {}
+  Master(int items, int knapsacks) : PackingMaster(items + knapsacks), n_(items) {}
 
   void add(const DwColumn& col) {
     rows_.clear();
     for (int i : col.items) rows_.push_back(i);
     rows_.push_back(n_ + col.knapsack);
-    lp_->add_column(static_cast<int>(rows_.size()), rows_.data(), nullptr, static_cast<double>(col.profit));
+    add_column(rows_, nullptr, static_cast<double>(col.profit));
   }
-
-  // solves from the last basis; false if Clp did not reach an optimum
-  bool solve() { return lp_->solve(); }
-
-  double value() const { return lp_->value(); }
-  // dual of row r, >= 0 for a <= row of the maximisation
-  double dual(int r) const { return std::max(0.0, lp_->dual(r)); }
-  double x(int c) const { return lp_->x(c); }
 
  private:
   int n_;
-  std::unique_ptr<lp_plugin::DwMaster> lp_;
   std::vector<int> rows_;
 };
 

@@ -395,11 +395,11 @@ struct Column {
   bool elementary = true;
 };
 
-class Master {
+class Master : public lp_plugin::PackingMaster {
  public:
   // rows: one per task, then one per robot (each row's sum at most 1)
   Master(int nodes, int vehicles)
-      : n_(nodes), lp_(lp_plugin::engines().new_dw_master(nodes + vehicles)) {}
+      : PackingMaster(nodes + vehicles), n_(nodes) {}
   void add(const Column& c) {
     rows_.clear();
     coef_.clear();
@@ -414,16 +414,11 @@ class Master {
     }
     rows_.push_back(n_ + c.vehicle);
     coef_.push_back(1.0);
-    lp_->add_column(static_cast<int>(rows_.size()), rows_.data(), coef_.data(), static_cast<double>(c.profit));
+    add_column(rows_, &coef_, static_cast<double>(c.profit));
   }
-  bool solve() { return lp_->solve(); }
-  double value() const { return lp_->value(); }
-  double dual(int r) const { return std::max(0.0, lp_->dual(r)); }
-  double x(int c) const { return lp_->x(c); }
 
  private:
   int n_;
-  std::unique_ptr<lp_plugin::DwMaster> lp_;
   std::vector<int> rows_;
   std::vector<double> coef_;
 };

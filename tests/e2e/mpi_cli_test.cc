@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "model/test_util.h"
 #include "tests/e2e/run_dta.h"
 
 namespace dta::testing {
@@ -22,13 +23,7 @@ std::vector<std::string> with(std::vector<std::string> a, const std::vector<std:
   return a;
 }
 
-std::vector<std::string> sorted_lines(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  std::sort(lines.begin(), lines.end());
-  return lines;
-}
+using testing_util::sorted_lines;
 
 // standard output without its last line (the summary, which names the ranks and the time)
 std::string without_last_line(const std::string& text) {
