@@ -13,6 +13,8 @@
 // turn them into dta::Error.
 #pragma once
 
+#include <cmath>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -82,6 +84,18 @@ class PackingMaster {
   // dual of row r, >= 0 for a <= row of the maximisation (the simplex may report -0 or -1e-12)
   double dual(int r) const { return lp_->dual(r) > 0.0 ? lp_->dual(r) : 0.0; }
   double x(int c) const { return lp_->x(c); }
+  // after a solve: the duals of the first pi.size() rows into pi and rounded to whole multiples
+  // of 1/scale into lam (the bounds are evaluated in those integers), those of the next
+  // mu.size() rows into mu
+  void read_duals(std::int64_t scale, std::vector<double>& pi, std::vector<std::int64_t>& lam,
+                  std::vector<double>& mu) const {
+    const int n = static_cast<int>(pi.size());
+    for (int i = 0; i < n; ++i) {
+      pi[static_cast<std::size_t>(i)] = dual(i);
+      lam[static_cast<std::size_t>(i)] = std::llround(pi[static_cast<std::size_t>(i)] * static_cast<double>(scale));
+    }
+    for (std::size_t j = 0; j < mu.size(); ++j) mu[j] = dual(n + static_cast<int>(j));
+  }
 
  private:
   std::unique_ptr<DwMaster> lp_;

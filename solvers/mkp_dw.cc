@@ -282,11 +282,7 @@ DwResult mkp_dw_bound(const MkpInstance& in, const std::vector<std::vector<int>>
     ++r.rounds;
     if (!master.solve()) break;
     r.lp_value = master.value();
-    for (int i = 0; i < n; ++i) {
-      pi[sz(i)] = master.dual(i);
-      lam[sz(i)] = std::llround(pi[sz(i)] * static_cast<double>(S));
-    }
-    for (int j = 0; j < m; ++j) mu[sz(j)] = master.dual(n + j);
+    master.read_duals(S, pi, lam, mu);
     const std::int64_t ub = lagrangian(lam);
     if (ub < best_ub) {
       best_ub = ub;

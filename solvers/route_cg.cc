@@ -736,11 +736,7 @@ RouteCgResult route_cg_bound(const RouteInstance& ri, const RouteCgOptions& opt)
     ++r.rounds;
     if (!master.solve()) break;
     r.lp_value = master.value();
-    for (int i = 0; i < n; ++i) {
-      pi[sz(i)] = master.dual(i);
-      lam[sz(i)] = std::llround(pi[sz(i)] * static_cast<double>(S));
-    }
-    for (int k = 0; k < m; ++k) mu[sz(k)] = master.dual(n + k);
+    master.read_duals(S, pi, lam, mu);
     limit = false;
     bound_lowered = false;
     if (round() == 0) {
