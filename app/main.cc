@@ -4,10 +4,13 @@
 #include <cstring>
 #include <exception>
 #include <iostream>
+#include <string>
 #include <string_view>
+#include <vector>
 
 #include "app/cli_util.h"
 #include "app/commands.h"
+#include "benchmarks/mpi_transport.h"
 #include "model/error.h"
 
 namespace {
@@ -34,8 +37,9 @@ const CommandGroup kGroups[] = {
 // subcommand named is built. The first word that is not a flag (nor the value of --data-dir)
 // names it; `dta --version` alone needs none; anything else (no subcommand, an unknown one,
 // --help before it) builds them all, so that the help and the usage errors list every one.
-std::vector<const CommandGroup*> groups_needed(int argc, char** argv) {
-  bool version = false;
+// the subcommand named: the first word that is not a flag (nor the value of --data-dir) and
+// comes before any --help; "" when there is none
+std::string_view subcommand_word(int argc, char** argv) {
   for (int a = 1; a < argc; ++a) {
     const std::string_view arg = argv[a];
     if (arg == "--data-dir") {
@@ -43,15 +47,21 @@ std::vector<const CommandGroup*> groups_needed(int argc, char** argv) {
       continue;
     }
     if (arg == "--help" || arg == "-h" || arg == "--help-all" || arg == "--") break;
-    if (arg == "--version") version = true;
     if (arg.empty() || arg[0] == '-') continue;
-    for (const CommandGroup& g : kGroups) {
-      for (std::string_view name : g.names) {
-        if (name == arg) return {&g};
-      }
-    }
-    break;
+    return arg;
   }
+  return "";
+}
+
+std::vector<const CommandGroup*> groups_needed(int argc, char** argv) {
+  const std::string_view word = subcommand_word(argc, argv);
+  for (const CommandGroup& g : kGroups) {
+    for (std::string_view name : g.names) {
+      if (name == word) return {&g};
+    }
+  }
+  bool version = false;
+  for (int a = 1; a < argc; ++a) version = version || std::strcmp(argv[a], "--version") == 0;
   std::vector<const CommandGroup*> all;
   bool other_flags = false;
   for (int a = 1; a < argc; ++a) other_flags = other_flags || std::strcmp(argv[a], "--version") != 0;
@@ -60,9 +70,30 @@ std::vector<const CommandGroup*> groups_needed(int argc, char** argv) {
   return all;
 }
 
+// Under an MPI launcher of several ranks only `dta bench` spreads its work over them; any other
+// command would run once per rank on the same files (docs/model.md#distributed-runs), so it is
+// refused before it starts. Returns the error line, or "" to go on.
+std::string refused_under_mpi(int argc, char** argv) {
+  const std::string_view word = subcommand_word(argc, argv);
+  if (word.empty() || word == "bench") return "";
+  dta::LauncherInfo launcher;
+  try {
+    launcher = dta::launcher_from_env();
+  } catch (const dta::Error& e) {
+    return e.what();
+  }
+  if (launcher.size <= 1) return "";
+  return std::string(word) + ": runs as one process; under an MPI launcher of " + std::to_string(launcher.size) +
+         " ranks (" + launcher.variable + ") only `dta bench` spreads its work over the ranks";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (const std::string refused = refused_under_mpi(argc, argv); !refused.empty()) {
+    std::cerr << "dta: error: " << refused << "\n";
+    return 2;
+  }
   CLI::App root{"dta: dynamic multi-robot task allocation (utility-function allocators, baselines, oracles)"};
   root.set_version_flag("--version", std::string("dta ") + DTA_VERSION);
   root.require_subcommand(1);

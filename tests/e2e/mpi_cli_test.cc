@@ -58,6 +58,28 @@ TEST(MpiCli, ALauncherOfSeveralRanksWithoutThePluginIsAClearError) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// only bench spreads over ranks: any other command under a launcher of several ranks would run
+// once per rank on the same files, so it is refused before it starts (and writes nothing)
+TEST(MpiCli, OtherCommandsAreRefusedUnderSeveralRanks) {
+  const std::string out = temp_dir() + "/gen";
+  CommandResult r = run_dta_with_env({"OMPI_COMM_WORLD_SIZE=3"},
+                                     {"generate", "--family", "ANY", "--tasks", "2", "--robots", "1",
+                                      "--count", "1", "--out", out});
+  EXPECT_EQ(2, r.exit_code) << r;
+  EXPECT_NE(std::string::npos,
+            r.err.find("dta: error: generate: runs as one process; under an MPI launcher of 3 ranks "
+                       "(OMPI_COMM_WORLD_SIZE=3) only `dta bench` spreads its work over the ranks"))
+      << r;
+  EXPECT_FALSE(fs::exists(out));
+  r = run_dta_with_env({"PMI_SIZE=2"}, {"--data-dir", temp_dir(), "gap", "--family", "ANY"});
+  EXPECT_EQ(2, r.exit_code) << r;
+  EXPECT_NE(std::string::npos, r.err.find("dta: error: gap: runs as one process")) << r;
+  // one rank, or no launcher: the command runs
+  r = run_dta_with_env({"OMPI_COMM_WORLD_SIZE=1"}, {"generate", "--family", "ANY", "--tasks", "2", "--robots",
+                                                    "1", "--count", "1", "--out", out, "--quiet"});
+  EXPECT_EQ(0, r.exit_code) << r;
+}
+
 TEST(MpiCli, AJobOfOneRankWithoutThePluginIsOneProcess) {
   const std::string dir = temp_dir();
   CommandResult one = run_dta(with(kGrid, {"--out", dir + "/one", "--quiet"}));
