@@ -303,9 +303,9 @@ std::string holds_count(const Finding& f) {
   return std::to_string(yes) + " of " + std::to_string(f.families.size());
 }
 
-std::string sensitivity_markdown(const SuiteAggregates& base, const std::vector<SensitivityRun>& runs) {
-  std::vector<SuiteAggregates> aggs;
-  for (const SensitivityRun& r : runs) aggs.emplace_back("sensitivity/" + r.name, r.aggregates_json);
+// `aggs`: the aggregates of `runs`, in their order
+std::string sensitivity_markdown(const SuiteAggregates& base, const std::vector<SensitivityRun>& runs,
+                                 const std::vector<SuiteAggregates>& aggs) {
   std::string md = "## Sensitivity\n\n";
   md += "The comparison suite again under one changed option each (every other option at its default); for each "
         "finding of Tables 5.4-5.7, the families in which it holds, then the pooled means it rests on.\n\n";
@@ -384,9 +384,9 @@ std::string paired_markdown(const std::string& runs_csv) {
                                   {"fairness", "fairness", 3}};
   std::vector<std::size_t> c_metric;
   for (const PairedMetric& m : metrics) c_metric.push_back(column(m.name));
-  // (family, tasks, robots, index) -> variant -> values (nullopt: undefined)
+  // family -> (tasks, robots, index) -> variant -> values (nullopt: undefined)
   using Values = std::vector<std::optional<double>>;
-  std::map<std::string, std::map<std::string, Values>> by_scenario;
+  std::map<std::string, std::map<std::string, std::map<std::string, Values>>> by_scenario;
   std::vector<std::string> families;
   for (std::size_t i = 1; i < lines.size(); ++i) {
     const std::string at = where + ":" + std::to_string(i + 1);
@@ -406,7 +406,7 @@ std::string paired_markdown(const std::string& runs_csv) {
         throw Error(at + ": column " + header[c] + ": not a number: '" + f[c] + "'");
       }
     }
-    by_scenario[f[c_family] + "," + f[c_tasks] + "," + f[c_robots] + "," + f[c_index]][f[c_variant]] = std::move(v);
+    by_scenario[f[c_family]][f[c_tasks] + "," + f[c_robots] + "," + f[c_index]][f[c_variant]] = std::move(v);
   }
   std::string md = "## Paired differences\n\n";
   md += "The comparison suite runs every scenario with each allocator, so the allocators can be compared scenario by "
@@ -423,8 +423,7 @@ std::string paired_markdown(const std::string& runs_csv) {
       md += std::string("| UF - ") + other + " | " + metrics[m].label;
       for (const std::string& fam : families) {
         std::vector<double> diffs;
-        for (const auto& [key, variants] : by_scenario) {
-          if (key.compare(0, fam.size() + 1, fam + ",") != 0) continue;
+        for (const auto& [scenario, variants] : by_scenario[fam]) {
           const auto uf = variants.find("UF"), x = variants.find(other);
           if (uf == variants.end() || x == variants.end() || !uf->second[m] || !x->second[m]) continue;
           diffs.push_back(*uf->second[m] - *x->second[m]);
@@ -451,9 +450,7 @@ std::string paired_markdown(const std::string& runs_csv) {
 // comes closest. A study value outside even that setting's 95% interval is a difference these
 // options do not explain.
 std::string unexplained_markdown(const std::vector<StudyTable>& tables, const SuiteAggregates& base,
-                                 const std::vector<SensitivityRun>& runs) {
-  std::vector<SuiteAggregates> aggs;
-  for (const SensitivityRun& r : runs) aggs.emplace_back("sensitivity/" + r.name, r.aggregates_json);
+                                 const std::vector<SensitivityRun>& runs, const std::vector<SuiteAggregates>& aggs) {
   std::string md = "## What the options leave unexplained\n\n";
   md += "For each allocator and metric of Tables 5.4-5.7 (communications aside: they are counted differently): the "
         "study's value as the mean of its four family tables, our pooled mean under the default options, and the "
@@ -554,8 +551,10 @@ std::string reproduction_report(const std::string& study_json, const std::string
   md += findings_markdown(suites);
   if (!comparison_runs_csv.empty()) md += paired_markdown(comparison_runs_csv);
   if (!sensitivity.empty()) {
-    md += sensitivity_markdown(suites.at("comparison"), sensitivity);
-    md += unexplained_markdown(tables, suites.at("comparison"), sensitivity);
+    std::vector<SuiteAggregates> aggs;
+    for (const SensitivityRun& r : sensitivity) aggs.emplace_back("sensitivity/" + r.name, r.aggregates_json);
+    md += sensitivity_markdown(suites.at("comparison"), sensitivity, aggs);
+    md += unexplained_markdown(tables, suites.at("comparison"), sensitivity, aggs);
   }
   for (const StudyTable& t : tables) {
     const auto it = suites.find(t.suite);
