@@ -22,12 +22,6 @@ namespace {
 // bench.json's format; 2: runs.csv in the result schema of docs/model.md#result-schema
 const char* const kBenchFormat = "dta-bench-2";
 
-template <typename T>
-bool parse_number(std::string_view s, T& out) {
-  if (s.empty()) return false;
-  auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
-  return ec == std::errc() && p == s.data() + s.size();
-}
 
 std::string read_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

@@ -14,6 +14,7 @@
 #include "benchmarks/suites.h"
 #include "model/error.h"
 #include "model/file_io.h"
+#include "model/format.h"
 #include "sim/stats.h"
 
 namespace dta {
@@ -98,12 +99,6 @@ const MetricFormat& metric_format(const std::string& name) {
   throw Error("unknown metric '" + name + "'");
 }
 
-std::string fixed(double v, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
-
 // a table of the study beside ours
 struct StudyTable {
   std::string id, title, suite, family;
@@ -152,10 +147,10 @@ std::string table_markdown(const StudyTable& t, const SuiteAggregates& ours) {
       const MetricFormat& f = metric_format(t.metrics[m]);
       const Cell c = ours.cell(t.family, variant, f.name);
       const int d = f.decimals;
-      const std::string ci = c.low && c.high ? fixed(*c.low, d) + " .. " + fixed(*c.high, d) : "(one run)";
+      const std::string ci = c.low && c.high ? number_fixed(*c.low, d) + " .. " + number_fixed(*c.high, d) : "(one run)";
       const bool inside = c.low && c.high && *c.low <= values[m] && values[m] <= *c.high;
-      md += "| " + variant + " | " + f.label + " | " + fixed(values[m], d) + " | " + fixed(c.mean, d) + " | " + ci +
-            " | " + fixed(c.mean - values[m], d) + " | " + (inside ? "yes" : "no") + " |\n";
+      md += "| " + variant + " | " + f.label + " | " + number_fixed(values[m], d) + " | " + number_fixed(c.mean, d) + " | " + ci +
+            " | " + number_fixed(c.mean - values[m], d) + " | " + (inside ? "yes" : "no") + " |\n";
     }
   }
   return md + "\n";
@@ -200,7 +195,7 @@ std::vector<Finding> comparison_findings(const SuiteAggregates& cmp) {
   auto ordered = [&](const std::string& metric, int d) {
     return [&cmp, metric, d](const std::string& fam, std::string& e) {
       const double uf = cmp.mean(fam, "UF", metric), rs = cmp.mean(fam, "RS", metric), cnp = cmp.mean(fam, "CNP", metric);
-      e = "UF " + fixed(uf, d) + ", RS " + fixed(rs, d) + ", CNP " + fixed(cnp, d);
+      e = "UF " + number_fixed(uf, d) + ", RS " + number_fixed(rs, d) + ", CNP " + number_fixed(cnp, d);
       return uf > rs && rs > cnp;
     };
   };
@@ -211,7 +206,7 @@ std::vector<Finding> comparison_findings(const SuiteAggregates& cmp) {
                   std::vector<double> pct;
                   const std::vector<std::string>& fams = kFourFamilies;
                   for (const std::string& f : fams) pct.push_back(cmp.mean(f, "UF", "pct_complete"));
-                  for (std::size_t i = 0; i < fams.size(); ++i) e += (i ? ", " : "UF: ") + fams[i] + " " + fixed(pct[i], 1);
+                  for (std::size_t i = 0; i < fams.size(); ++i) e += (i ? ", " : "UF: ") + fams[i] + " " + number_fixed(pct[i], 1);
                   return *std::max_element(pct.begin(), pct.end()) == pct[0] &&
                          *std::min_element(pct.begin(), pct.end()) == pct[2];
                 }});
@@ -219,18 +214,18 @@ std::vector<Finding> comparison_findings(const SuiteAggregates& cmp) {
                 [&](const std::string& fam, std::string& e) {
                   const double uf = cmp.mean(fam, "UF", "distance_per_task"), rs = cmp.mean(fam, "RS", "distance_per_task"),
                                cnp = cmp.mean(fam, "CNP", "distance_per_task");
-                  e = "UF/RS " + fixed(uf / rs, 2) + ", UF/CNP " + fixed(uf / cnp, 2);
+                  e = "UF/RS " + number_fixed(uf / rs, 2) + ", UF/CNP " + number_fixed(uf / cnp, 2);
                   return uf <= 0.7 * rs && uf <= 0.7 * cnp;
                 }});
   fs.push_back({"CNP has the best (lowest) reactivity", four, [&](const std::string& fam, std::string& e) {
                   const double uf = cmp.mean(fam, "UF", "reactivity"), rs = cmp.mean(fam, "RS", "reactivity"),
                                cnp = cmp.mean(fam, "CNP", "reactivity");
-                  e = "UF " + fixed(uf, 1) + ", RS " + fixed(rs, 1) + ", CNP " + fixed(cnp, 1);
+                  e = "UF " + number_fixed(uf, 1) + ", RS " + number_fixed(rs, 1) + ", CNP " + number_fixed(cnp, 1);
                   return cnp < uf && cnp < rs;
                 }});
   fs.push_back({"CNP sends 50-90 times UF's messages", four, [&](const std::string& fam, std::string& e) {
                   const double r = cmp.mean(fam, "CNP", "messages") / cmp.mean(fam, "UF", "messages");
-                  e = fixed(r, 0) + "x";
+                  e = number_fixed(r, 0) + "x";
                   return r >= 50.0 && r <= 90.0;
                 }});
   fs.push_back({"fairness: UF > RS > CNP", four, ordered("fairness", 3)});
@@ -246,8 +241,8 @@ std::vector<Finding> side_findings(const SuiteAggregates& ks, const SuiteAggrega
                   const double kp = ks.mean(fam, "KS", "pct_complete"), up = ks.mean(fam, "UF", "pct_complete");
                   const double kd = ks.mean(fam, "KS", "distance_per_task"), ud = ks.mean(fam, "UF", "distance_per_task");
                   const double kr = ks.mean(fam, "KS", "reactivity"), ur = ks.mean(fam, "UF", "reactivity");
-                  e = "%TC KS " + fixed(kp, 1) + " / UF " + fixed(up, 1) + ", DT/TC " + fixed(kd, 1) + " / " + fixed(ud, 1) +
-                      ", reactivity " + fixed(kr, 1) + " / " + fixed(ur, 1);
+                  e = "%TC KS " + number_fixed(kp, 1) + " / UF " + number_fixed(up, 1) + ", DT/TC " + number_fixed(kd, 1) + " / " + number_fixed(ud, 1) +
+                      ", reactivity " + number_fixed(kr, 1) + " / " + number_fixed(ur, 1);
                   return kp < up && kd > ud && kr < ur;
                 }});
   fs.push_back({"proximity-heavy weights complete the most tasks with the least distance per task",
@@ -261,8 +256,8 @@ std::vector<Finding> side_findings(const SuiteAggregates& ks, const SuiteAggrega
                   for (const std::string& x : sets) {
                     best = best && w.mean("", x, "pct_complete") <= p && w.mean("", x, "distance_per_task") >= d;
                   }
-                  e = "proximity 0.50: %TC " + fixed(p, 2) + ", DT/TC " + fixed(d, 1) + "; all 0.25: %TC " +
-                      fixed(w.mean("", sets[0], "pct_complete"), 2);
+                  e = "proximity 0.50: %TC " + number_fixed(p, 2) + ", DT/TC " + number_fixed(d, 1) + "; all 0.25: %TC " +
+                      number_fixed(w.mean("", sets[0], "pct_complete"), 2);
                   return best;
                 }});
   fs.push_back({"the sigmoid's m and s make no difference (%TC within 0.5 points over the nine settings)",
@@ -276,7 +271,7 @@ std::vector<Finding> side_findings(const SuiteAggregates& ks, const SuiteAggrega
                       hi = std::max(hi, x);
                     }
                   }
-                  e = "%TC " + fixed(lo, 2) + " .. " + fixed(hi, 2);
+                  e = "%TC " + number_fixed(lo, 2) + " .. " + number_fixed(hi, 2);
                   return hi - lo <= 0.5;
                 }});
 
@@ -345,8 +340,8 @@ std::string sensitivity_markdown(const SuiteAggregates& base, const std::vector<
   for (std::size_t i = 0; i < runs.size(); ++i) md += "|---:";
   md += "|\n";
   for (const Quantity& q : qs) {
-    md += std::string("| ") + q.label + " | " + fixed(q.of(base), q.decimals);
-    for (const SuiteAggregates& a : aggs) md += " | " + fixed(q.of(a), q.decimals);
+    md += std::string("| ") + q.label + " | " + number_fixed(q.of(base), q.decimals);
+    for (const SuiteAggregates& a : aggs) md += " | " + number_fixed(q.of(a), q.decimals);
     md += " |\n";
   }
   return md + "\n";
@@ -400,11 +395,9 @@ std::string paired_markdown(const std::string& runs_csv) {
         v.push_back(std::nullopt);
         continue;
       }
-      try {
-        v.push_back(std::stod(f[c]));
-      } catch (const std::exception&) {
-        throw Error(at + ": column " + header[c] + ": not a number: '" + f[c] + "'");
-      }
+      double x = 0.0;
+      if (!parse_number(f[c], x)) throw Error(at + ": column " + header[c] + ": not a number: '" + f[c] + "'");
+      v.push_back(x);
     }
     by_scenario[f[c_family]][f[c_tasks] + "," + f[c_robots] + "," + f[c_index]][f[c_variant]] = std::move(v);
   }
@@ -433,9 +426,9 @@ std::string paired_markdown(const std::string& runs_csv) {
         if (!sm.mean) {
           md += " | (no pair)";
         } else if (!sm.ci_half) {
-          md += " | " + fixed(*sm.mean, d) + " (one pair)";
+          md += " | " + number_fixed(*sm.mean, d) + " (one pair)";
         } else {
-          md += " | " + fixed(*sm.mean, d) + " (" + fixed(*sm.ci_low(), d) + " .. " + fixed(*sm.ci_high(), d) + "; " +
+          md += " | " + number_fixed(*sm.mean, d) + " (" + number_fixed(*sm.ci_low(), d) + " .. " + number_fixed(*sm.ci_high(), d) + "; " +
                 std::to_string(sm.count) + ")";
         }
       }
@@ -490,9 +483,9 @@ std::string unexplained_markdown(const std::vector<StudyTable>& tables, const Su
       ++rows;
       if (!inside) ++unexplained;
       const int d = f.decimals;
-      md += std::string("| ") + variant + " | " + f.label + " | " + fixed(study, d) + " | " + fixed(def.mean, d) +
-            " | " + best_name + " | " + fixed(best.mean, d) + " | " +
-            (best.low && best.high ? fixed(*best.low, d) + " .. " + fixed(*best.high, d) : "(one run)") + " | " +
+      md += std::string("| ") + variant + " | " + f.label + " | " + number_fixed(study, d) + " | " + number_fixed(def.mean, d) +
+            " | " + best_name + " | " + number_fixed(best.mean, d) + " | " +
+            (best.low && best.high ? number_fixed(*best.low, d) + " .. " + number_fixed(*best.high, d) : "(one run)") + " | " +
             (inside ? "yes" : "no") + " |\n";
     }
   }

@@ -1,10 +1,12 @@
-// Numbers as text, in the three forms the outputs use; one definition each, so two writers of
-// the same column cannot drift apart.
+// Numbers as text, in the forms the outputs use, and text read back as a number; one definition
+// each, so two writers (or readers) of the same column cannot drift apart.
 #pragma once
 
 #include <charconv>
 #include <cstdio>
 #include <string>
+#include <string_view>
+#include <system_error>
 
 namespace dta {
 
@@ -34,5 +36,21 @@ inline std::string number_6g(double v) { return printf_number("%.6g", v); }
 
 // C's default ("%g"): a limit or a setting as people write it (1e+15, 0.001, 166.67)
 inline std::string number_g(double v) { return printf_number("%g", v); }
+
+// a fixed number of decimals ("%.*f"): the columns of a report table (71.84, 0.718)
+inline std::string number_fixed(double v, int decimals) {
+  char buf[352];  // room for the largest double in full
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+// the whole of `s` read as a number (std::from_chars: no sign other than '-', no spaces, no
+// trailing text, so "1.5x" and "" are refused)
+template <typename T>
+bool parse_number(std::string_view s, T& out) {
+  if (s.empty()) return false;
+  const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
+  return ec == std::errc() && p == s.data() + s.size();
+}
 
 }  // namespace dta

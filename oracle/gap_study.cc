@@ -6,15 +6,12 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "model/format.h"
+
 namespace dta {
 
 namespace {
 
-std::string fmt(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
 
 // mean and sample standard deviation of the gaps of one allocator over rows
 GapCell cell(const GapStudy& study, const std::vector<const GapRow*>& rows, std::size_t a) {
@@ -126,10 +123,10 @@ std::string gap_csv(const GapStudy& study) {
     const BoundReport& b = r.bounds;
     out << r.name << ',' << r.family << ',' << r.tasks << ',' << r.robots << ',' << r.index << ',' << (r.central ? 1 : 0)
         << ',' << to_string(study.profit) << ',' << r.total << ',' << b.eligible << ',' << opt(b.matching) << ','
-        << b.mkp << ',' << (b.mkp_proven ? 1 : 0) << ',' << (b.lp ? fmt(*b.lp, 6) : "") << ',' << opt(b.route) << ','
+        << b.mkp << ',' << (b.mkp_proven ? 1 : 0) << ',' << (b.lp ? number_fixed(*b.lp, 6) : "") << ',' << opt(b.route) << ','
         << b.best() << ',' << b.best_name() << ',' << (r.exact_proven ? (*r.exact_proven ? "1" : "0") : "");
     for (const auto& v : r.achieved) out << ',' << opt(v);
-    for (const auto& v : r.achieved) out << ',' << (v ? fmt(gap_of(b.best(), *v), 6) : "");
+    for (const auto& v : r.achieved) out << ',' << (v ? number_fixed(gap_of(b.best(), *v), 6) : "");
     out << '\n';
   }
   return out.str();
@@ -183,12 +180,12 @@ std::string gap_table(const GapStudy& study, const std::vector<GapGroup>& groups
     if (sets) out << " | " << g.tasks << " | " << g.robots;
     out << " | " << g.scenarios << " | " << g.bounds_proven << " | "
         << (g.exact_runs > 0 ? std::to_string(g.exact_proven) + "/" + std::to_string(g.exact_runs) : std::string("-"))
-        << " | " << fmt(g.mean_bound, 2) << " |";
+        << " | " << number_fixed(g.mean_bound, 2) << " |";
     for (const GapCell& c : g.cells) {
       if (c.count == 0) {
         out << " - |";
       } else {
-        out << ' ' << fmt(100.0 * c.mean, 1) << '%';
+        out << ' ' << number_fixed(100.0 * c.mean, 1) << '%';
         if (c.count != g.scenarios) out << " (" << c.count << ')';
         out << " |";
       }
