@@ -1,5 +1,6 @@
 // dta: dynamic multi-robot task allocation toolkit. One program, one subcommand per job.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <exception>
@@ -32,11 +33,6 @@ const CommandGroup kGroups[] = {
     {{"replay"}, dta::app::add_replay_commands},
 };
 
-// Which groups the command line needs (docs/performance.md#start-up): building every
-// subcommand's options costs more than many commands' whole work, so only the group of the
-// subcommand named is built. The first word that is not a flag (nor the value of --data-dir)
-// names it; `dta --version` alone needs none; anything else (no subcommand, an unknown one,
-// --help before it) builds them all, so that the help and the usage errors list every one.
 // the subcommand named: the first word that is not a flag (nor the value of --data-dir) and
 // comes before any --help; "" when there is none
 std::string_view subcommand_word(int argc, char** argv) {
@@ -53,6 +49,11 @@ std::string_view subcommand_word(int argc, char** argv) {
   return "";
 }
 
+// Which groups the command line needs (docs/performance.md#start-up): building every
+// subcommand's options costs more than many commands' whole work, so only the group of the
+// subcommand named is built; `dta --version` alone needs none; anything else (no subcommand, an
+// unknown one, --help before it) builds them all, so that the help and the usage errors list
+// every one.
 std::vector<const CommandGroup*> groups_needed(int argc, char** argv) {
   const std::string_view word = subcommand_word(argc, argv);
   for (const CommandGroup& g : kGroups) {
@@ -60,12 +61,10 @@ std::vector<const CommandGroup*> groups_needed(int argc, char** argv) {
       if (name == word) return {&g};
     }
   }
-  bool version = false;
-  for (int a = 1; a < argc; ++a) version = version || std::strcmp(argv[a], "--version") == 0;
+  if (argc > 1 && std::all_of(argv + 1, argv + argc, [](const char* a) { return std::strcmp(a, "--version") == 0; })) {
+    return {};
+  }
   std::vector<const CommandGroup*> all;
-  bool other_flags = false;
-  for (int a = 1; a < argc; ++a) other_flags = other_flags || std::strcmp(argv[a], "--version") != 0;
-  if (version && !other_flags) return all;
   for (const CommandGroup& g : kGroups) all.push_back(&g);
   return all;
 }

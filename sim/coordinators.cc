@@ -204,7 +204,7 @@ bool Contractor::act(int cycle, Outbox& out) {
       ++a.reopens;
       reopen(a, cycle, out);
     } else {
-      std::erase_if(auctions_, [&](const Auction& x) { return x.task.id == closing_[closing_index_]; });
+      auctions_.erase(auctions_.begin() + (&a - auctions_.data()));
     }
     ++closing_index_;
     rank();
