@@ -6,7 +6,6 @@
 #include <pybind11/stl.h>
 
 #include <string>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -66,8 +65,6 @@ class PyPolicy final : public RobotPolicy {
         allocator_(std::move(allocator)),
         decide_(allocator_.attr("decide")),
         context_("dta.run: allocator '" + label + "' on scenario '" + scenario.name + "'") {
-    for (const Task& t : scenario_.tasks()) task_of_.emplace(t.label, t.id);
-    for (const Robot& r : scenario_.robots()) robot_of_.emplace(r.label, r.id);
     neighbours_ = py::bool_(py::getattr(allocator_, "neighbours", py::bool_(false))).cast<bool>();
     for (const char* s : {"active", "completed", "gone"}) status_.push_back(py::str(s));
     cache_.resize(scenario_.robots().size());
@@ -103,8 +100,8 @@ class PyPolicy final : public RobotPolicy {
       throw py::type_error(where() + "decide() returned a " + type_name(result) +
                            ", not a task number (int) or None");
     }
-    const auto it = task_of_.find(*label);
-    const PolicyTask* known = it == task_of_.end() ? nullptr : find(v, it->second);
+    const std::optional<TaskId> id = scenario_.find_task(*label);
+    const PolicyTask* known = id ? find(v, *id) : nullptr;
     if (known == nullptr || known->status != PolicyTaskStatus::Active) {
       std::string active;
       for (const PolicyTask& t : v.tasks) {
@@ -116,7 +113,7 @@ class PyPolicy final : public RobotPolicy {
                             ", which is not an active task of its view (active: " +
                             (active.empty() ? "none" : active) + ")");
     }
-    d.target = it->second;
+    d.target = *id;
     return d;
   }
 
@@ -139,8 +136,8 @@ class PyPolicy final : public RobotPolicy {
     if (!task_label)
       throw py::type_error(where() + "send: task must be a task number (int), not a " +
                            type_name(task));
-    const auto ti = task_of_.find(*task_label);
-    if (ti == task_of_.end() || find(v, ti->second) == nullptr) {
+    const std::optional<TaskId> task_id = scenario_.find_task(*task_label);
+    if (!task_id || find(v, *task_id) == nullptr) {
       throw py::value_error(where() + "send: task " + std::to_string(*task_label) +
                             " is not in its view");
     }
@@ -148,18 +145,18 @@ class PyPolicy final : public RobotPolicy {
         !(PyFloat_Check(value.ptr()) || PyIndex_Check(value.ptr()))) {
       throw py::type_error(where() + "send: value must be a number, not a " + type_name(value));
     }
-    PolicySend s{*t, std::nullopt, ti->second, py::float_(value).cast<double>()};
+    PolicySend s{*t, std::nullopt, *task_id, py::float_(value).cast<double>()};
     if (!to.is_none()) {
       const std::optional<std::int64_t> robot_label = as_index(to);
       if (!robot_label)
         throw py::type_error(where() + "send: to must be a robot number (int) or None, not a " +
                              type_name(to));
-      const auto ri = robot_of_.find(*robot_label);
-      if (ri == robot_of_.end() || ri->second == robot_) {
+      const std::optional<RobotId> robot_id = scenario_.find_robot(*robot_label);
+      if (!robot_id || *robot_id == robot_) {
         throw py::value_error(where() + "send: to = " + std::to_string(*robot_label) +
                               " is not another robot of the scenario");
       }
-      s.to = ri->second;
+      s.to = *robot_id;
     }
     return s;
   }
@@ -236,8 +233,6 @@ class PyPolicy final : public RobotPolicy {
   py::object allocator_;
   py::object decide_;
   std::string context_;
-  std::unordered_map<std::int64_t, TaskId> task_of_;
-  std::unordered_map<std::int64_t, RobotId> robot_of_;
   bool neighbours_ = false;
   // one robot's last view of a task, to reuse its ViewTask while status and claim are the same
   struct Cached {
