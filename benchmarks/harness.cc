@@ -451,7 +451,6 @@ HarnessReport run_bench(const BenchPlan& plan, const CapabilityData& data, const
   });
 
   // a monitor thread: progress on a terminal, and fdatasync of the log at intervals
-  std::atomic<std::size_t> ran{0};
   std::atomic<bool> stop{false};
   std::mutex mu;
   std::condition_variable cv;
@@ -480,16 +479,20 @@ HarnessReport run_bench(const BenchPlan& plan, const CapabilityData& data, const
     log.sync();
   };
 
+  // one finished run, here or on another rank: its log line, its slot, the meter
+  const auto record = [&](std::string_view text, RunRow row) {
+    log.append(text);
+    const std::size_t job = row.job;
+    slots[job] = std::move(row);
+    progress.advance();
+  };
   // the parallel part: workers take the next scenario group until none is left
   const auto run_group = [&](const Group& g) {
     const Scenario scenario = make_scenario(plan, plan.scenarios[g.scenario], data);
     for (std::size_t v : g.variants) {
       RunRow row = run_job(plan, runner, scenario, g.scenario, v);
-      log.append(format_row(meta, row));
-      const std::size_t job = row.job;
-      slots[job] = std::move(row);
-      ran.fetch_add(1, std::memory_order_relaxed);
-      progress.advance();
+      const std::string text = format_row(meta, row);  // before the row moves into the call
+      record(text, std::move(row));
     }
   };
   try {
@@ -497,14 +500,7 @@ HarnessReport run_bench(const BenchPlan& plan, const CapabilityData& data, const
       parallel_for(groups.size(), options.threads, [&](std::size_t gi) { run_group(groups[gi]); });
     } else {
       release.done = true;  // from here the coordinator answers them, failure or not
-      report.chunks = coordinate(plan, groups, options.threads, *transport, run_group,
-                                 [&](std::string_view text, RunRow r) {
-                                   log.append(text);
-                                   const std::size_t job = r.job;
-                                   slots[job] = std::move(r);
-                                   ran.fetch_add(1, std::memory_order_relaxed);
-                                   progress.advance();
-                                 });
+      report.chunks = coordinate(plan, groups, options.threads, *transport, run_group, record);
     }
   } catch (...) {
     finish_monitor();
@@ -512,7 +508,7 @@ HarnessReport run_bench(const BenchPlan& plan, const CapabilityData& data, const
   }
   finish_monitor();
   report.run_seconds = seconds_since(t_run);
-  report.ran = ran.load();
+  report.ran = progress.done() - report.resumed;  // the meter counts every recorded run
   progress.finish();
   log.close();
 
