@@ -61,15 +61,14 @@ ojson opt_json(const std::optional<T>& v) {
 }
 
 // one run as a JSON object: the columns of its CSV row, then every task's and robot's record
-// (by file id)
-ojson run_json(const RunKey& key, const Scenario& s, const RunResult& r) {
+// (by file id); `columns`: run_metric_columns(), built once per batch
+ojson run_json(const RunKey& key, const std::vector<MetricColumn>& columns, const Scenario& s, const RunResult& r) {
   ojson j;
   j["scenario"] = key.scenario;
   j["allocator"] = key.allocator;
   j["run_seed"] = key.run_seed;
   j["tasks"] = key.tasks;
   j["robots"] = key.robots;
-  const std::vector<MetricColumn> columns = run_metric_columns();
   const std::vector<std::optional<double>> values = run_metric_values(r);
   for (std::size_t c = 0; c < columns.size(); ++c) j[columns[c].name] = value_json(values[c]);
   ojson tasks = ojson::array();
@@ -133,13 +132,14 @@ RunBatchOutput run_batch(const RunBatchSpec& spec, const CapabilityData& data) {
   progress.finish();
 
   RunBatchOutput out;
-  std::string csv = run_columns_header(run_metric_columns()) + "\n";
+  const std::vector<MetricColumn> columns = run_metric_columns();
+  std::string csv = run_columns_header(columns) + "\n";
   ojson json = ojson::array();
   if (spec.trace) out.trace = "scenario,allocator,cycle,event,robot,task,x,y\n";
   for (const Job& job : jobs) {
     const RunKey key = run_key(spec.files[job.scenario], scenarios[job.scenario], job.allocator, spec.seed);
     if (spec.json) {
-      json.push_back(run_json(key, scenarios[job.scenario], job.result));
+      json.push_back(run_json(key, columns, scenarios[job.scenario], job.result));
     } else {
       csv += format_run_fields(key, run_metric_values(job.result)) + "\n";
     }
